@@ -1,1 +1,17 @@
-int main() { return 0; }
+// parallax_player: one Parallax player process.
+#include <iostream>
+
+#include "agent/cli_options.h"
+
+int main(int argc, char** argv) {
+  const auto parsed = parallax::agent::parse_player_options({argv + 1, argv + argc});
+  if (!parsed.help.empty()) {
+    std::cout << parsed.help;
+    return 0;
+  }
+  if (!parsed.error.empty()) {
+    std::cerr << "parallax_player: " << parsed.error << "\n";
+    return 2;
+  }
+  return parallax::agent::run_player(*parsed.player);
+}

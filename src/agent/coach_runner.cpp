@@ -1,0 +1,49 @@
+#include "agent/coach_runner.h"
+
+#include <iostream>
+
+#include "agent/message_recorder.h"
+#include "rcss/commands.h"
+#include "rcss/parser.h"
+#include "world/game_state.h"
+
+namespace parallax::agent {
+
+int run_coach(const CoachOptions& opts) {
+  ServerSession session(opts.session, rcss::cmd::init_coach(opts.team, opts.version).text);
+  MessageRecorder recorder(opts.record_dir, opts.team);
+  world::GameState game(opts.team);
+  long unparsed = 0;
+  const int code = session.run([&](std::string_view text) {
+    recorder.record(text);
+    const rcss::ParseResult r = rcss::parse_message(text, rcss::Receiver::kCoach);
+    if (!r.message) {
+      ++unparsed;
+      std::cerr << "warning: coach: skipped message: " << r.warning << "\n";
+      return;
+    }
+    if (auto* err = std::get_if<rcss::ErrorMsg>(&*r.message)) {
+      if (!session.connected()) {
+        session.finish(1, opts.team + " coach: the server refused init: (error " + err->text + ")",
+                       false);
+        return;
+      }
+      std::cerr << "warning: coach: server said (error " << err->text << ")\n";
+    }
+    game.on_message(*r.message);
+    if (std::holds_alternative<rcss::CoachInitMsg>(*r.message)) {
+      session.mark_connected();
+      recorder.open("coach");
+      // With the eye on, the server sends see_global every cycle (so silence means it is gone)
+      // and, in synch mode, waits for our (done).
+      session.send(rcss::cmd::eye(true).text);
+    } else if (std::holds_alternative<rcss::ThinkMsg>(*r.message)) {
+      session.send(rcss::cmd::done().text);
+    }
+  });
+  recorder.flush();
+  std::cerr << "stats " << opts.team << "-coach: unparsed messages " << unparsed << "\n";
+  return code;
+}
+
+}  // namespace parallax::agent

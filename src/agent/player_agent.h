@@ -1,0 +1,38 @@
+// The player's mind without any I/O: feeds parsed messages to the world model and asks the
+// decision for this cycle's commands, keeping at most one body command per cycle.
+#pragma once
+
+#include <vector>
+
+#include "rcss/commands.h"
+#include "rcss/messages.h"
+#include "tactics/team_decision.h"
+#include "world/world_model.h"
+
+namespace parallax::agent {
+
+class PlayerAgent {
+ public:
+  PlayerAgent(world::WorldModel world, tactics::Formation formation)
+      : world_(std::move(world)), decision_(std::move(formation)) {}
+
+  void on_message(const rcss::Message& msg);
+  // This cycle's commands (at most one body command), already noted in the world model.
+  std::vector<rcss::Command> decide();
+
+  const world::WorldModel& world() const { return world_; }
+  world::WorldModel& world() { return world_; }
+  // Cycles between two sees for the current view width (v18 synchronous see).
+  int see_interval() const { return see_interval_; }
+
+ private:
+  world::WorldModel world_;
+  tactics::TeamDecision decision_;
+  int see_interval_ = 2;
+};
+
+// Keeps the first body command and drops the others: the server would ignore them anyway, and
+// two body commands in one datagram show a decision bug.
+std::vector<rcss::Command> keep_one_body_command(std::vector<rcss::Command> cmds);
+
+}  // namespace parallax::agent

@@ -1,0 +1,134 @@
+#include "agent/player_runner.h"
+
+#include <chrono>
+#include <iostream>
+
+#include "agent/message_recorder.h"
+#include "agent/player_agent.h"
+#include "agent/runtime_stats.h"
+#include "rcss/parser.h"
+
+namespace parallax::agent {
+
+namespace {
+
+class PlayerRunner {
+ public:
+  PlayerRunner(const PlayerOptions& opts, tactics::Formation formation)
+      : opts_(opts),
+        session_(opts.session, init_command(opts)),
+        agent_(world::WorldModel(opts.team), std::move(formation)),
+        clock_(opts.clock),
+        timer_(session_.io()),
+        recorder_(opts.record_dir, opts.team) {
+    agent_.world().game().set_goalie(opts.goalie);
+  }
+
+  int run() {
+    const int code = session_.run([this](std::string_view d) { on_datagram(d); });
+    recorder_.flush();
+    stats_.print(std::cerr, who());
+    return code;
+  }
+
+ private:
+  static std::string init_command(const PlayerOptions& o) {
+    if (o.reconnect_unum > 0) return rcss::cmd::reconnect(o.team, o.reconnect_unum).text;
+    return rcss::cmd::init_player(o.team, o.version, o.goalie).text;
+  }
+
+  std::string who() const {
+    return opts_.team + "-" + std::to_string(agent_.world().game().unum());
+  }
+
+  void on_datagram(std::string_view text) {
+    recorder_.record(text);
+    const rcss::ParseResult r = rcss::parse_message(text);
+    if (!r.message) {
+      stats_.on_parse_failure();
+      std::cerr << "warning: " << who() << ": skipped message: " << r.warning << "\n";
+      return;
+    }
+    const rcss::Message& msg = *r.message;
+    if (auto* err = std::get_if<rcss::ErrorMsg>(&msg)) {
+      if (!session_.connected()) {  // init refused: nothing more to do
+        session_.finish(1, opts_.team + ": the server refused init: (error " + err->text + ")",
+                        false);
+        return;
+      }
+      stats_.on_server_error();
+      std::cerr << "warning: " << who() << ": server said (error " << err->text << ")\n";
+    }
+    if (std::holds_alternative<rcss::InitMsg>(msg) || std::holds_alternative<rcss::ReconnectMsg>(msg)) {
+      session_.mark_connected();
+    }
+    agent_.on_message(msg);
+    if (std::holds_alternative<rcss::InitMsg>(msg) || std::holds_alternative<rcss::ReconnectMsg>(msg)) {
+      recorder_.open(std::to_string(agent_.world().game().unum()));
+      if (opts_.verbose) std::cerr << who() << ": connected\n";
+    }
+    if (auto* sp = std::get_if<rcss::ServerParamMsg>(&msg)) clock_.set_synch_mode(sp->params.synch_mode);
+    if (std::holds_alternative<rcss::SenseBodyMsg>(msg)) {
+      stats_.on_cycle();
+      act(clock_.on_sense_body(agent_.see_interval()));
+    } else if (std::holds_alternative<rcss::SeeMsg>(msg)) {
+      act(clock_.on_see());
+    } else if (std::holds_alternative<rcss::ThinkMsg>(msg)) {
+      act(clock_.on_think());
+      session_.send(rcss::cmd::done().text);
+    }
+  }
+
+  void act(DecisionClock::Action a) {
+    if (a == DecisionClock::Action::kDecide) {
+      timer_.cancel();
+      decide_and_send();
+    } else if (a == DecisionClock::Action::kArmTimer) {
+      timer_.expires_after(std::chrono::milliseconds(clock_.timer_ms()));
+      timer_.async_wait([this](const boost::system::error_code& ec) {
+        if (!ec) act(clock_.on_timer());
+      });
+    }
+  }
+
+  void decide_and_send() {
+    clock_.mark_decided();
+    const auto start = std::chrono::steady_clock::now();
+    const auto cmds = agent_.decide();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    bool body = false;
+    for (const auto& c : cmds) body = body || c.is_body();
+    stats_.on_decision(ms, body,
+                       agent_.world().game().play_mode().kind == rcss::PlayModeKind::kPlayOn);
+    if (!clock_.synch_mode()) recorder_.record("(think)");  // where we decided, as librcsc logs
+    if (!cmds.empty()) session_.send(rcss::join_commands(cmds));
+  }
+
+  PlayerOptions opts_;
+  ServerSession session_;
+  PlayerAgent agent_;
+  DecisionClock clock_;
+  boost::asio::steady_timer timer_;
+  MessageRecorder recorder_;
+  RuntimeStats stats_;
+};
+
+}  // namespace
+
+int run_player(const PlayerOptions& opts) {
+  tactics::Formation formation = tactics::Formation::default_formation();
+  if (!opts.formation_file.empty()) {
+    std::string error;
+    auto f = tactics::Formation::load(opts.formation_file, error);
+    if (!f) {
+      std::cerr << "error: formation " << opts.formation_file << ": " << error << "\n";
+      return 2;
+    }
+    formation = *f;
+  }
+  PlayerRunner runner(opts, std::move(formation));
+  return runner.run();
+}
+
+}  // namespace parallax::agent

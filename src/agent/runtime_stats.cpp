@@ -1,0 +1,39 @@
+#include "agent/runtime_stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+
+namespace parallax::agent {
+
+void RuntimeStats::on_decision(double think_ms, bool body_sent, bool play_on) {
+  think_ms_.push_back(static_cast<float>(think_ms));
+  if (body_sent) ++body_commands_;
+  if (play_on) {
+    ++play_on_decisions_;
+    if (!body_sent) ++play_on_without_body_;
+  }
+}
+
+double RuntimeStats::think_percentile(double q) const {
+  if (think_ms_.empty()) return 0.0;
+  std::vector<float> v = think_ms_;
+  const auto k = static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+double RuntimeStats::think_max() const {
+  return think_ms_.empty() ? 0.0 : *std::max_element(think_ms_.begin(), think_ms_.end());
+}
+
+void RuntimeStats::print(std::ostream& out, const std::string& who) const {
+  out << std::fixed << std::setprecision(3) << "stats " << who << ": cycles " << cycles_
+      << ", decisions " << think_ms_.size() << ", body commands " << body_commands_
+      << ", play_on cycles " << play_on_decisions_ << ", play_on cycles without body command "
+      << play_on_without_body_ << ", think ms median " << think_percentile(0.5) << " p99 "
+      << think_percentile(0.99) << " max " << think_max() << ", unparsed messages "
+      << parse_failures_ << ", server errors " << server_errors_ << "\n";
+}
+
+}  // namespace parallax::agent

@@ -1,0 +1,35 @@
+// What a player measures about itself while playing, printed at exit: cycles, body commands,
+// cycles without a body command in play-on, think time, and messages it could not parse.
+#pragma once
+
+#include <ostream>
+#include <vector>
+
+namespace parallax::agent {
+
+class RuntimeStats {
+ public:
+  void on_cycle() { ++cycles_; }
+  void on_decision(double think_ms, bool body_sent, bool play_on);
+  void on_parse_failure() { ++parse_failures_; }
+  void on_server_error() { ++server_errors_; }
+
+  long cycles() const { return cycles_; }
+  long body_commands() const { return body_commands_; }
+  long play_on_cycles() const { return play_on_decisions_; }
+  long play_on_without_body() const { return play_on_without_body_; }
+  long parse_failures() const { return parse_failures_; }
+  long server_errors() const { return server_errors_; }
+  // Think-time percentile in milliseconds (0 when nothing was measured).
+  double think_percentile(double q) const;
+  double think_max() const;
+
+  void print(std::ostream& out, const std::string& who) const;
+
+ private:
+  long cycles_ = 0, body_commands_ = 0, play_on_decisions_ = 0, play_on_without_body_ = 0;
+  long parse_failures_ = 0, server_errors_ = 0;
+  std::vector<float> think_ms_;
+};
+
+}  // namespace parallax::agent

@@ -1,0 +1,49 @@
+// The first team's decision for one cycle: set-play positioning, the nearest player chasing and
+// kicking towards the opponent goal, the others in formation, the goalie guarding its goal.
+// Reads a const world model and returns this cycle's commands; it sends nothing itself.
+#pragma once
+
+#include <vector>
+
+#include "rcss/commands.h"
+#include "tactics/formation.h"
+#include "world/world_model.h"
+
+namespace parallax::tactics {
+
+using geom::Vec2;
+
+class TeamDecision {
+ public:
+  explicit TeamDecision(Formation formation) : formation_(std::move(formation)) {}
+
+  std::vector<rcss::Command> decide(const world::WorldModel& wm);
+
+ private:
+  std::optional<rcss::Command> body_command(const world::WorldModel& wm);
+  std::optional<rcss::Command> before_kick_off(const world::WorldModel& wm);
+  std::optional<rcss::Command> our_set_play(const world::WorldModel& wm);
+  std::optional<rcss::Command> their_set_play(const world::WorldModel& wm);
+  std::optional<rcss::Command> play_on(const world::WorldModel& wm);
+  std::optional<rcss::Command> goalie_play(const world::WorldModel& wm);
+  std::optional<rcss::Command> on_ball(const world::WorldModel& wm);
+  std::optional<rcss::Command> position(const world::WorldModel& wm, Vec2 target);
+  std::optional<rcss::Command> neck_command(const world::WorldModel& wm,
+                                            const std::optional<rcss::Command>& body);
+  // True when we are the teammate expected to reach the ball first.
+  bool i_am_fastest(const world::WorldModel& wm, int* my_cycles) const;
+  // The teammate (or we) nearest to the ball, by unum.
+  int nearest_teammate_to_ball(const world::WorldModel& wm, bool include_goalie) const;
+  bool our_kickoff(const world::WorldModel& wm) const;
+
+  Formation formation_;
+  rcss::PlayMode last_mode_;
+  long mode_start_cycle_ = 0;
+  long set_play_kick_cycle_ = -1000;
+  long last_catch_cycle_ = -1000;
+  int last_body_turn_sign_ = 1;
+  int neck_scan_ = 1;
+  bool conceded_last_goal_ = false;
+};
+
+}  // namespace parallax::tactics
