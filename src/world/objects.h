@@ -18,8 +18,15 @@ struct SelfState {
   double neck = 0;  // relative to the body
   double head() const { return geom::normalize_deg(body + neck); }
   double stamina = 8000, effort = 1, capacity = 130600;
+  double recovery = 1;      // not printed: tracked by the server's rule (5.4)
   bool localized = false;  // at least one see gave a position
   int pos_age = 1000;      // cycles since the position was last fixed from a see
+  double pos_sigma = 10;   // 1-sigma position error per axis, as the localiser believes
+  double head_half = 180;  // half width of the head direction interval, degrees
+  // v18 change_focus state: distance and direction relative to the neck.
+  double focus_dist = 0, focus_dir = 0;
+  Vec2 focus_point() const { return pos + geom::polar(focus_dist, head() + focus_dir); }
+  bool collided = false;   // the last step had a collision
 };
 
 struct BallState {
@@ -29,6 +36,7 @@ struct BallState {
   int vel_age = 1000;   // cycles since the velocity was measured
   double seen_dist = 0; // distance at the last sighting
   Vec2 seen_pos{0, 0};  // where it was last seen
+  double pos_sigma = 1; // 1-sigma position error per axis
   bool known() const { return age < 1000; }
 };
 
@@ -40,6 +48,8 @@ struct PlayerState {
   Vec2 vel{0, 0};
   std::optional<double> body;  // global, when seen with a number
   int age = 0;                 // cycles since seen
+  int body_age = 1000;         // cycles since the body direction was seen
+  double pos_sigma = 1;        // 1-sigma position error per axis
   bool kicking = false, tackling = false;
 };
 

@@ -1,25 +1,61 @@
-// A first self localisation from one see: head direction from a line, position as the mean of
-// the flags' implied positions. The world-model issue replaces this with region intersection.
+// Self localisation from one see: each flag sighting is an exact region of observer positions
+// (its distance band times its direction band); their intersection, per candidate head angle,
+// is fused with the dead-reckoned prediction (denoiser) or simply averaged (B0).
 #pragma once
 
 #include <optional>
 
+#include <Eigen/Core>
+
+#include "geom/polygon.h"
 #include "geom/vec2.h"
 #include "rcss/messages.h"
+#include "world/track_filter.h"
 
 namespace parallax::world {
 
-struct SelfFix {
-  geom::Vec2 pos;
-  double head = 0;  // global head direction
+// A closed interval of angles [centre - half, centre + half], degrees.
+struct AngleBand {
+  double centre = 0, half = 180;
+  bool known() const { return half < 179; }
 };
 
-// `flip` is true for the right side (landmarks negated into our frame). `head_guess` is used
-// when no line is visible.
-std::optional<SelfFix> localize_from_see(const rcss::SeeMsg& see, bool flip,
-                                         std::optional<double> head_guess);
+struct SelfFix {
+  geom::Vec2 pos{0, 0};
+  double head = 0;            // global head direction
+  double head_half = 0.5;     // half width of the head interval it leaves
+  double pos_sigma = 0.1;     // 1-sigma position error (per axis)
+  geom::ConvexPolygon region; // the flags' intersection (empty when none)
+};
+
+class SelfLocalizer {
+ public:
+  explicit SelfLocalizer(Estimator e = Estimator::kDenoiser) : estimator_(e) {}
+
+  // Dead reckoning: this step's displacement and its 1-sigma error per axis.
+  void predict(const geom::Vec2& displacement, double sigma);
+  // Moves the prediction (a referee move, a correction of the last displacement's direction).
+  void shift(const geom::Vec2& d) { mean_ += d; }
+  // A see: `head_prior` is what body and neck tracking predicts for the head.
+  std::optional<SelfFix> update(const rcss::SeeMsg& see, bool flip, const AngleBand& head_prior,
+                                const std::optional<geom::Vec2>& pos_guess);
+  void reset(const geom::Vec2& pos, double sigma);
+
+  const geom::Vec2& mean() const { return mean_; }
+  double sigma() const { return std::sqrt(std::max(0.0, 0.5 * cov_.trace())); }
+  bool has_prior() const { return has_prior_; }
+
+ private:
+  Estimator estimator_;
+  bool has_prior_ = false;
+  geom::Vec2 mean_{0, 0};
+  Eigen::Matrix2d cov_ = Eigen::Matrix2d::Identity() * 100;
+};
 
 // Head direction implied by a line sighting when standing at `pos` (our frame).
 std::optional<double> head_from_line(const rcss::SeenLine& line, const geom::Vec2& pos, bool flip);
+
+// Observer positions consistent with every flag for head `head` (our frame); empty when none.
+geom::ConvexPolygon flag_region(const rcss::SeeMsg& see, bool flip, double head, double dir_half = 0.5);
 
 }  // namespace parallax::world

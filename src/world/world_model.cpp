@@ -1,167 +1,468 @@
+// World-model updates: sense_body dead-reckons self and predicts every track; see localises
+// self, builds each sighting's exact region and hands it to the chosen estimator's tracks.
 #include "world/world_model.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "rcss/sexp.h"
-#include "world/self_localizer.h"
 
 namespace parallax::world {
 
 using geom::polar;
 using geom::Vec2;
 
+namespace {
+bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+// An interval for a value the server truncated toward zero (head_angle, speed dir).
+AngleBand truncated(double printed) {
+  if (printed > 0) return {printed + 0.5, 0.5};
+  if (printed < 0) return {printed - 0.5, 0.5};
+  return {0, 1};
+}
+}  // namespace
+
+WorldModel::WorldModel(std::string team_name, WorldModelConfig config)
+    : config_(config), game_(std::move(team_name)), localizer_(config.estimator),
+      default_reach_(rcss::ServerParams{}, rcss::default_player_type(rcss::ServerParams{})) {}
+
+WorldModel::WorldModel(const WorldModel& o)
+    : config_(o.config_), game_(o.game_), self_(o.self_), localizer_(o.localizer_),
+      head_band_(o.head_band_), ball_(o.ball_),
+      ball_filter_(o.ball_filter_ ? o.ball_filter_->clone() : nullptr), mates_(o.mates_),
+      opps_(o.opps_), teammates_(o.teammates_), opponents_(o.opponents_), reach_(o.reach_),
+      default_reach_(o.default_reach_), last_see_time_(o.last_see_time_),
+      last_see_cycle_(o.last_see_cycle_), last_sb_(o.last_sb_), sent_turn_(o.sent_turn_),
+      sent_neck_(o.sent_neck_), sent_kick_(o.sent_kick_), last_disp_rel_(o.last_disp_rel_),
+      disp_head_(o.disp_head_), view_angle_(o.view_angle_) {}
+
+WorldModel& WorldModel::operator=(const WorldModel& o) {
+  if (this != &o) {
+    WorldModel tmp(o);
+    *this = std::move(tmp);
+  }
+  return *this;
+}
+
+const ReachTable& WorldModel::reach(int type_id) {
+  auto it = reach_.find(type_id);
+  if (it == reach_.end())
+    it = reach_.emplace(type_id, ReachTable(game_.server(), game_.player_type(type_id))).first;
+  return it->second;
+}
+
+const ReachTable* WorldModel::reach_ptr(int type_id) const {
+  const auto it = reach_.find(type_id);
+  return it == reach_.end() ? &default_reach_ : &it->second;
+}
+
 void WorldModel::on_message(const rcss::Message& msg) {
   const bool mode_changed = game_.on_message(msg);
-  if (auto* init = std::get_if<rcss::InitMsg>(&msg)) {
-    (void)init;
+  if (std::holds_alternative<rcss::InitMsg>(msg)) {
     self_ = SelfState{};
+  } else if (std::holds_alternative<rcss::ServerParamMsg>(msg)) {
+    reach_.clear();
+    default_reach_ = ReachTable(game_.server(), game_.player_type(0));
+  } else if (auto* pt = std::get_if<rcss::PlayerTypeMsg>(&msg)) {
+    // Reach tables are computed once per type, when the type arrives.
+    reach_.erase(pt->type.id);
+    reach(pt->type.id);
+    if (pt->type.id == 0) default_reach_ = reach_.at(0);
   } else if (auto* sb = std::get_if<rcss::SenseBodyMsg>(&msg)) {
     on_sense_body(*sb);
   } else if (auto* see = std::get_if<rcss::SeeMsg>(&msg)) {
     on_see(*see);
   }
-  if (mode_changed && game_.play_mode().kind == rcss::PlayModeKind::kBeforeKickOff) {
-    // Before a kick-off the referee may have moved everyone: forget tracked velocities.
-    ball_.vel = Vec2(0, 0);
+  if (mode_changed) {
+    const auto kind = game_.play_mode().kind;
+    if (kind == rcss::PlayModeKind::kBeforeKickOff) {
+      // At a kick-off everyone is refreshed and may be moved by the referee.
+      self_.recovery = 1.0;
+      if (ball_filter_) ball_filter_->relocate(Vec2(0, 0), 1.0);
+    }
   }
 }
 
 void WorldModel::on_commands_sent(const std::vector<rcss::Command>& cmds) {
-  turned_ = false;
+  sent_turn_.reset();
+  sent_neck_.reset();
+  sent_kick_ = false;
   for (const auto& c : cmds) {
-    if (c.kind != rcss::CommandKind::kTurn) continue;
-    const auto e = rcss::read_sexp(c.text);
-    if (e.value && e.value->items.size() == 2) {
-      if (auto m = e.value->items[1].number()) {
-        last_turn_moment_ = *m;
-        turned_ = true;
-      }
+    if (c.kind != rcss::CommandKind::kTurn && c.kind != rcss::CommandKind::kTurnNeck &&
+        c.kind != rcss::CommandKind::kKick)
+      continue;
+    if (c.kind == rcss::CommandKind::kKick) {
+      sent_kick_ = true;
+      continue;
     }
+    const auto e = rcss::read_sexp(c.text);
+    if (!e.value || e.value->items.size() != 2) continue;
+    const auto m = e.value->items[1].number();
+    if (!m || !std::isfinite(*m)) continue;
+    (c.kind == rcss::CommandKind::kTurn ? sent_turn_ : sent_neck_) = *m;
   }
 }
 
 void WorldModel::on_sense_body(const rcss::SenseBodyMsg& sb) {
+  const auto& sp = game_.server();
   const auto& type = game_.self_type();
-  // Body: last known body plus the expected effect of the turn we sent (noise-free mean).
-  if (turned_) {
-    const double speed = self_.vel.norm();
-    self_.body = geom::normalize_deg(self_.body +
-                                     last_turn_moment_ / (1.0 + type.inertia_moment * speed));
-    turned_ = false;
+  // --- head interval: body and neck changes since the last sense_body
+  const AngleBand neck_sb = truncated(sb.head_angle);
+  double neck = neck_sb.centre;
+  if (last_sb_) {
+    const bool turned = sb.turn_count != last_sb_->turn_count;
+    const bool necked = sb.turn_neck_count != last_sb_->turn_neck_count;
+    if (turned) {
+      if (sent_turn_) {
+        const double eff = *sent_turn_ / (1.0 + type.inertia_moment * self_.vel.norm());
+        head_band_.centre += eff;
+        head_band_.half += std::fabs(eff) * sp.player_rand + 0.01;
+      } else {
+        head_band_.half = 180;
+      }
+    }
+    if (necked) {
+      // The neck moves exactly by the command when we know it, else by the printed change.
+      double dn = neck_sb.centre - self_.neck;
+      double extra = 1.0;
+      if (sent_neck_) {
+        const double target = std::clamp(self_.neck + *sent_neck_, sp.minneckang, sp.maxneckang);
+        dn = target - self_.neck;
+        extra = 0.0;
+        neck = target;
+      }
+      head_band_.centre += dn;
+      head_band_.half += extra;
+    } else {
+      neck = self_.neck;
+      if (std::fabs(neck - neck_sb.centre) > neck_sb.half + 1e-6) neck = neck_sb.centre;
+    }
   }
-  self_.neck = sb.head_angle;
+  head_band_.centre = geom::normalize_deg(head_band_.centre);
+  head_band_.half = std::min(head_band_.half, 180.0);
+  if (!last_sb_ || !self_.localized) head_band_.half = 180;
+  self_.neck = neck;
+  if (head_band_.known()) self_.body = geom::normalize_deg(head_band_.centre - neck);
+
+  // --- stamina model (recovery is not printed)
+  if (sb.stamina <= sp.recover_dec_thr * sp.stamina_max)
+    self_.recovery = std::max(sp.recover_min, self_.recovery - sp.recover_dec);
   self_.stamina = sb.stamina;
   self_.effort = sb.effort;
   self_.capacity = sb.capacity;
-  // sense_body speed is the velocity after this step's decay; the move of this step was v/decay.
-  self_.vel = polar(sb.speed_amount, self_.head() + sb.speed_dir);
-  if (game_.play_mode().kind != rcss::PlayModeKind::kBeforeKickOff && type.player_decay > 0)
-    self_.pos += self_.vel / type.player_decay;
+  self_.focus_dist = sb.focus_point_dist;
+  self_.focus_dir = sb.focus_point_dir;
+  self_.collided = sb.collision.ball || sb.collision.player || sb.collision.post;
+  const rcss::ViewWidth w = sb.view_width;
+  view_angle_ = sp.visible_angle * (w == rcss::ViewWidth::kNarrow ? 2.0 / 3 : w == rcss::ViewWidth::kWide ? 2.0 : 4.0 / 3);
+
+  // --- dead reckoning: the printed speed is after decay, the step moved speed / decay
+  const AngleBand sdir = truncated(sb.speed_dir);
+  const double amount = sb.speed_amount;
+  const Vec2 vel_rel = polar(amount, sdir.centre);
+  self_.vel = geom::rotate(vel_rel, self_.head());
+  const bool still = frozen() || !(type.player_decay > 0);
+  last_disp_rel_ = still ? Vec2(0, 0) : Vec2(vel_rel / type.player_decay);
+  disp_head_ = self_.head();
+  if (!still) {
+    const double s = (0.005 + amount * sdir.half * geom::kDeg2Rad) / std::sqrt(3.0) / type.player_decay;
+    localizer_.predict(geom::rotate(last_disp_rel_, disp_head_), s + 0.002 + (self_.collided ? 0.3 : 0.0));
+    self_.pos = localizer_.mean();
+  }
   ++self_.pos_age;
-  // Unseen objects move on.
-  if (ball_.known()) {
-    ball_.pos += ball_.vel;
-    ball_.vel *= game_.server().ball_decay;
+  self_.pos_sigma = localizer_.sigma();
+
+  // --- predict every track one cycle
+  if (ball_filter_) {
+    ball_filter_->predict(ball_motion());
     ++ball_.age;
     ++ball_.vel_age;
   }
-  for (auto* list : {&teammates_, &opponents_}) {
-    for (auto& p : *list) {
-      p.pos += p.vel;
-      p.vel *= type.player_decay;
-      ++p.age;
+  for (auto* list : {&mates_, &opps_}) {
+    for (auto& t : *list) {
+      t.filter->predict(player_motion(t));
+      ++t.state.age;
+      ++t.state.body_age;
     }
     list->erase(std::remove_if(list->begin(), list->end(),
-                               [](const PlayerState& p) { return p.age > 30; }),
+                               [&](const Track& t) {
+                                 return t.state.age > (t.state.unum ? config_.forget_player_after : 10);
+                               }),
                 list->end());
   }
+  last_sb_ = sb;
+  sent_turn_.reset();
+  sent_neck_.reset();
+  sent_kick_ = false;
+  refresh_public();
 }
 
-Vec2 WorldModel::relative_velocity(const rcss::Polar& rel) const {
-  // dist_chg along the line of sight, dir_chg (deg/cycle) across it.
-  const Vec2 local(*rel.dist_chg, *rel.dir_chg * geom::kDeg2Rad * rel.dist);
-  return geom::rotate(local, self_.head() + rel.dir);
+Motion WorldModel::ball_motion() const {
+  Motion m;
+  m.ball = true;
+  m.decay = game_.server().ball_decay;
+  m.rand = game_.server().ball_rand;
+  m.frozen = frozen();
+  // A player close to the ball may kick, tackle or collide with it this cycle.
+  const Vec2 b = ball_filter_ ? ball_filter_->pos() : ball_.pos;
+  double nearest = geom::dist(b, self_.pos);
+  for (const auto* list : {&mates_, &opps_})
+    for (const auto& t : *list) nearest = std::min(nearest, geom::dist(b, t.filter->pos()) - 0.5 * t.filter->pos_sigma());
+  m.kickable = nearest < 1.6 || sent_kick_;
+  return m;
+}
+
+Motion WorldModel::player_motion(const Track& t) const {
+  Motion m;
+  const int type_id = t.state.teammate ? game_.our_type_id(t.state.unum) : game_.their_type_id(t.state.unum);
+  const ReachTable* r = reach_ptr(type_id < 0 ? 0 : type_id);
+  m.reach = r;
+  m.decay = game_.player_type(type_id < 0 ? 0 : type_id).player_decay;
+  m.rand = game_.server().player_rand;
+  if (t.state.body && t.state.body_age <= 1) m.body = t.state.body;
+  m.frozen = frozen();
+  return m;
+}
+
+Sighting WorldModel::make_sighting(const rcss::Polar& rel) const {
+  Sighting s;
+  s.origin = self_.pos;
+  s.dir = geom::normalize_deg(self_.head() + rel.dir);
+  s.dir_halfwidth = 0.5 + std::min(self_.head_half, 5.0);
+  if (self_.focus_dist > 1e-6) {
+    const Vec2 focus = polar(self_.focus_dist, self_.head() + self_.focus_dir);
+    s.band = invert_distance_focus(rel.dist, game_.server().quantize_step, focus, s.dir, s.dir_halfwidth);
+  } else {
+    s.band = invert_distance(rel.dist, game_.server().quantize_step);
+  }
+  s.self_margin = 2.0 * std::min(self_.pos_sigma, 2.0) + 0.005;
+  if (rel.dist_chg && rel.dir_chg && std::isfinite(*rel.dist_chg) && std::isfinite(*rel.dir_chg)) {
+    const RelVelocity rv = relative_velocity(rel.dist, *rel.dist_chg, *rel.dir_chg);
+    s.vel = Vec2(geom::rotate(rv.v, s.dir) + self_.vel);
+    s.vel_sigma_along = rv.sigma_along;
+    s.vel_sigma_across = rv.sigma_across + rel.dist * self_.head_half * geom::kDeg2Rad * 0.0;
+  }
+  return s;
 }
 
 void WorldModel::on_see(const rcss::SeeMsg& see) {
-  std::optional<double> guess;
-  if (self_.localized) guess = self_.head();
-  if (auto fix = localize_from_see(see, flip(), guess)) {
-    self_.pos = fix->pos;
-    self_.body = geom::normalize_deg(fix->head - self_.neck);
-    self_.localized = true;
-    self_.pos_age = 0;
-  }
   last_see_time_ = see.time;
   last_see_cycle_ = game_.cycles_sensed();
+  update_self(see);
   if (!self_.localized) return;
   update_ball(see);
   update_players(see);
+  check_view_cone();
+  refresh_public();
+}
+
+void WorldModel::update_self(const rcss::SeeMsg& see) {
+  std::optional<Vec2> guess;
+  if (self_.localized) guess = self_.pos;
+  const double head_before = self_.head();
+  const auto fix = localizer_.update(see, flip(), head_band_, guess);
+  if (!fix) return;
+  // The dead-reckoned step used the predicted head; redo its direction with the seen one.
+  (void)head_before;
+  self_.pos = fix->pos;
+  self_.body = geom::normalize_deg(fix->head - self_.neck);
+  self_.vel = geom::rotate(self_.vel, geom::angle_diff_deg(fix->head, head_before));
+  self_.head_half = fix->head_half;
+  self_.pos_sigma = fix->pos_sigma;
+  head_band_ = AngleBand{fix->head, fix->head_half};
+  self_.localized = true;
+  self_.pos_age = 0;
 }
 
 void WorldModel::update_ball(const rcss::SeeMsg& see) {
   if (!see.ball) return;
-  const auto& rel = see.ball->rel;
-  const Vec2 pos = self_.pos + polar(rel.dist, self_.head() + rel.dir);
-  if (rel.dist_chg && rel.dir_chg) {
-    ball_.vel = relative_velocity(rel) + self_.vel;
-    ball_.vel_age = 0;
-  } else if (ball_.age >= 1 && ball_.age <= 3) {
-    // No velocity printed (far ball): difference of the last two sightings, decayed once.
-    ball_.vel = (pos - ball_.seen_pos) / ball_.age * game_.server().ball_decay;
-    ball_.vel_age = 0;
-  }
-  ball_.seen_pos = pos;
-  ball_.pos = pos;
+  const Sighting s = make_sighting(see.ball->rel);
+  const Motion m = ball_motion();
+  if (!ball_filter_) ball_filter_ = make_filter(config_.estimator, s, m);
+  else ball_filter_->observe(s, m);
+  if (s.vel) ball_.vel_age = 0;
   ball_.age = 0;
-  ball_.seen_dist = rel.dist;
+  ball_.seen_dist = see.ball->rel.dist;
+  ball_.seen_pos = s.centre();
 }
 
 void WorldModel::update_players(const rcss::SeeMsg& see) {
-  for (auto* list : {&teammates_, &opponents_})
-    for (auto& p : *list) p.kicking = p.tackling = false;
-  for (const auto& sp : see.players) {
-    if (!sp.team) continue;  // team unknown: only close (P) sightings, ignored for now
-    const bool mate = *sp.team == game_.team_name();
-    auto& list = mate ? teammates_ : opponents_;
-    const Vec2 pos = self_.pos + polar(sp.rel.dist, self_.head() + sp.rel.dir);
-    PlayerState* track = nullptr;
-    if (sp.unum) {
-      for (auto& p : list)
-        if (p.unum == *sp.unum) track = &p;
-      // An anonymous track close by is probably the same player.
+  for (auto* list : {&mates_, &opps_})
+    for (auto& t : *list) {
+      t.updated = false;
+      t.state.kicking = t.state.tackling = false;
+    }
+  // Numbered sightings first, so that anonymous ones only compete for what is left.
+  std::vector<const rcss::SeenPlayer*> order;
+  for (const auto& sp : see.players) if (sp.team && sp.unum) order.push_back(&sp);
+  for (const auto& sp : see.players) if (!(sp.team && sp.unum)) order.push_back(&sp);
+  for (const rcss::SeenPlayer* sp : order) {
+    const Sighting s = make_sighting(sp->rel);
+    const Vec2 c = s.centre();
+    if (!finite(c)) continue;
+    const bool known_team = sp->team.has_value();
+    const bool mate = known_team && *sp->team == game_.team_name();
+    if (mate && sp->unum && *sp->unum == game_.unum()) continue;
+    Track* track = nullptr;
+    std::vector<Track>* home = mate ? &mates_ : &opps_;
+    if (sp->unum) {
+      for (auto& t : *home)
+        if (t.state.unum == *sp->unum) track = &t;
+      // An anonymous track close by was probably this player: adopt it.
       if (!track) {
-        for (auto& p : list)
-          if (p.unum == 0 && geom::dist(p.pos, pos) < 3.0) track = &p;
-      }
-    } else {
-      double best = 4.0;
-      for (auto& p : list) {
-        if (p.age == 0) continue;
-        const double d = geom::dist(p.pos, pos);
-        if (d < best) {
-          best = d;
-          track = &p;
+        double best = 3.0;
+        for (auto& t : *home) {
+          const double d = geom::dist(t.filter->pos(), c);
+          if (t.state.unum == 0 && !t.updated && d < best) best = d, track = &t;
         }
       }
+    } else {
+      double best = 1e9;
+      for (auto* list : {&mates_, &opps_}) {
+        if (known_team && list != home) continue;
+        for (auto& t : *list) {
+          if (t.updated) continue;
+          const double gate = 2.5 + 2.0 * t.filter->pos_sigma() + 1.1 * t.state.age;
+          const double d = geom::dist(t.filter->pos(), c);
+          if (d < gate && d < best) best = d, track = &t, home = list;
+        }
+      }
+      if (!known_team && !track) continue;  // a teamless player no track explains: skip
     }
-    if (mate && sp.unum && *sp.unum == game_.unum()) continue;
+    const Motion pm = track ? player_motion(*track) : Motion{};
     if (!track) {
-      list.push_back(PlayerState{});
-      track = &list.back();
-      track->teammate = mate;
+      home->push_back(Track{});
+      track = &home->back();
+      track->state.teammate = mate;
+      if (sp->unum) track->state.unum = *sp->unum;
+      Motion m0 = player_motion(*track);
+      track->filter = make_filter(config_.estimator, s, m0);
+    } else {
+      if (sp->unum) track->state.unum = *sp->unum;
+      track->filter->observe(s, pm);
     }
-    if (sp.unum) track->unum = *sp.unum;
-    track->goalie = track->goalie || sp.goalie;
-    if (sp.rel.dist_chg && sp.rel.dir_chg) track->vel = relative_velocity(sp.rel) + self_.vel;
-    else if (track->age > 0 && track->age < 4) track->vel = (pos - track->pos) / (track->age + 1.0);
-    if (sp.body_dir) track->body = geom::normalize_deg(self_.head() + *sp.body_dir);
-    track->pos = pos;
-    track->age = 0;
-    track->kicking = sp.kicking;
-    track->tackling = sp.tackling;
+    track->updated = true;
+    track->state.age = 0;
+    track->state.goalie = track->state.goalie || sp->goalie;
+    if (sp->body_dir) {
+      track->state.body = geom::normalize_deg(self_.head() + *sp->body_dir);
+      track->state.body_age = 0;
+    }
+    track->state.kicking = sp->kicking;
+    track->state.tackling = sp->tackling;
   }
+  // A numbered track makes a nearby anonymous track of the same team redundant.
+  for (auto* list : {&mates_, &opps_}) {
+    std::vector<Track>& l = *list;
+    l.erase(std::remove_if(l.begin(), l.end(),
+                           [&](const Track& a) {
+                             if (a.state.unum != 0 || a.updated) return false;
+                             for (const auto& t : l)
+                               if (t.state.unum != 0 && t.updated &&
+                                   geom::dist(t.filter->pos(), a.filter->pos()) < 2.0)
+                                 return true;
+                             return false;
+                           }),
+            l.end());
+  }
+}
+
+void WorldModel::check_view_cone() {
+  // What should have been seen and was not is somewhere else: move it just out of the cone.
+  const double half = 0.5 * view_angle_;
+  const double close = game_.server().visible_distance;
+  auto push_out = [&](TrackFilter& f) {
+    const Vec2 rel = f.pos() - self_.pos;
+    const double d = rel.norm();
+    if (!(d > 1e-6)) return;
+    const double sig = f.pos_sigma();
+    const double a = geom::angle_diff_deg(geom::dir_deg(rel), self_.head());
+    const double margin = std::atan2(std::min(sig, 3.0), d) * geom::kRad2Deg;
+    const bool in_cone = std::fabs(a) < half - 1.0 - margin && d < 100.0;
+    const bool in_close = d < close - 0.2 - sig;
+    if (!in_cone && !in_close) return;
+    Vec2 target = f.pos();
+    if (in_cone) {
+      const double edge = a >= 0 ? half + 1.0 : -half - 1.0;
+      target = self_.pos + polar(std::max(d, close + 0.2), self_.head() + edge);
+    } else {
+      target = self_.pos + rel * ((close + 0.2) / d);
+    }
+    f.relocate(target, 0.5 + 0.3 * sig);
+  };
+  for (auto* list : {&mates_, &opps_})
+    for (auto& t : *list)
+      if (!t.updated && t.filter) push_out(*t.filter);
+  if (ball_filter_ && ball_.age > 0) push_out(*ball_filter_);
+}
+
+void WorldModel::refresh_public() {
+  if (ball_filter_) {
+    ball_.pos = ball_filter_->pos();
+    ball_.vel = ball_filter_->vel();
+    ball_.pos_sigma = ball_filter_->pos_sigma();
+  }
+  auto copy = [](const std::vector<Track>& from, std::vector<PlayerState>& to) {
+    to.clear();
+    to.reserve(from.size());
+    for (const auto& t : from) {
+      PlayerState p = t.state;
+      p.pos = t.filter->pos();
+      p.vel = t.filter->vel();
+      p.pos_sigma = t.filter->pos_sigma();
+      to.push_back(p);
+    }
+  };
+  copy(mates_, teammates_);
+  copy(opps_, opponents_);
+}
+
+void WorldModel::hear_ball(const Vec2& pos, double sigma, const std::optional<Vec2>& vel) {
+  if (!finite(pos) || !(sigma > 0)) return;
+  if (!ball_filter_) {
+    Sighting s;
+    s.origin = pos;
+    s.band = Band{0, sigma};
+    s.dir_halfwidth = 179;
+    ball_filter_ = make_filter(config_.estimator, s, ball_motion());
+  }
+  ball_filter_->hear(pos, sigma, vel);
+  if (ball_.age >= 1000) ball_.age = 999;
+  refresh_public();
+}
+
+void WorldModel::hear_player(bool teammate, int unum, const Vec2& pos, double sigma) {
+  if (!finite(pos) || !(sigma > 0) || unum < 1 || unum > 11) return;
+  auto& list = teammate ? mates_ : opps_;
+  for (auto& t : list) {
+    if (t.state.unum != unum) continue;
+    t.filter->hear(pos, sigma, std::nullopt);
+    refresh_public();
+    return;
+  }
+  Track t;
+  t.state.teammate = teammate;
+  t.state.unum = unum;
+  t.state.age = 1;
+  Sighting s;
+  s.origin = pos;
+  s.band = Band{0, sigma};
+  s.dir_halfwidth = 179;
+  t.filter = make_filter(config_.estimator, s, player_motion(t));
+  t.filter->hear(pos, sigma, std::nullopt);
+  list.push_back(std::move(t));
+  refresh_public();
+}
+
+geom::ConvexPolygon WorldModel::ball_region() const {
+  return ball_filter_ ? ball_filter_->region() : geom::ConvexPolygon();
+}
+
+geom::ConvexPolygon WorldModel::player_region(bool teammate, int unum) const {
+  for (const auto& t : teammate ? mates_ : opps_)
+    if (t.state.unum == unum) return t.filter->region();
+  return geom::ConvexPolygon();
 }
 
 bool WorldModel::ball_kickable() const {

@@ -1,54 +1,115 @@
 // The world model every decision reads: game state, self, ball and players in our own frame.
 // It is fed parsed messages and the commands we sent, never sockets, so a recorded log replays
-// through exactly this code.
+// through exactly this code. The estimator (B0 or the denoiser) is chosen by WorldModelConfig.
 #pragma once
 
+#include <map>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "rcss/commands.h"
 #include "rcss/messages.h"
 #include "world/game_state.h"
 #include "world/objects.h"
+#include "world/reach_table.h"
+#include "world/self_localizer.h"
+#include "world/track_filter.h"
 
 namespace parallax::world {
 
+struct WorldModelConfig {
+  Estimator estimator = Estimator::kDenoiser;
+  int forget_player_after = 30;  // cycles unseen before a player track is dropped
+};
+
 class WorldModel {
  public:
-  explicit WorldModel(std::string team_name = "Parallax") : game_(std::move(team_name)) {}
+  explicit WorldModel(std::string team_name = "Parallax", WorldModelConfig config = {});
+  WorldModel(const WorldModel& o);
+  WorldModel& operator=(const WorldModel& o);
+  WorldModel(WorldModel&&) = default;
+  WorldModel& operator=(WorldModel&&) = default;
 
   void on_message(const rcss::Message& msg);
   // The commands sent this cycle, so the next cycle's prediction knows what we did.
   void on_commands_sent(const std::vector<rcss::Command>& cmds);
 
+  // Communication hooks: a heard ball or player position (our frame) with its 1-sigma error.
+  void hear_ball(const Vec2& pos, double sigma, const std::optional<Vec2>& vel = std::nullopt);
+  void hear_player(bool teammate, int unum, const Vec2& pos, double sigma);
+
+  const WorldModelConfig& config() const { return config_; }
   const GameState& game() const { return game_; }
   GameState& game() { return game_; }
   const SelfState& self() const { return self_; }
   const BallState& ball() const { return ball_; }
   const std::vector<PlayerState>& teammates() const { return teammates_; }
   const std::vector<PlayerState>& opponents() const { return opponents_; }
+  // Uncertainty regions (our frame); empty polygons when unknown.
+  geom::ConvexPolygon ball_region() const;
+  geom::ConvexPolygon player_region(bool teammate, int unum) const;
   // Time of the last see that was processed (-1 before the first).
   int last_see_time() const { return last_see_time_; }
   long last_see_cycle() const { return last_see_cycle_; }
+  // True when the ball was seen in the see of the current cycle.
+  bool ball_seen_now() const { return ball_.age == 0; }
 
   // True when the ball is within our kickable area.
   bool ball_kickable() const;
 
  private:
+  struct Track {
+    PlayerState state;
+    std::unique_ptr<TrackFilter> filter;
+    bool updated = false;  // by the current see
+    Track() = default;
+    Track(const Track& o) : state(o.state), filter(o.filter ? o.filter->clone() : nullptr), updated(o.updated) {}
+    Track& operator=(const Track& o) {
+      state = o.state;
+      filter = o.filter ? o.filter->clone() : nullptr;
+      updated = o.updated;
+      return *this;
+    }
+    Track(Track&&) = default;
+    Track& operator=(Track&&) = default;
+  };
+
   void on_sense_body(const rcss::SenseBodyMsg& sb);
   void on_see(const rcss::SeeMsg& see);
+  void update_self(const rcss::SeeMsg& see);
   void update_ball(const rcss::SeeMsg& see);
   void update_players(const rcss::SeeMsg& see);
+  void check_view_cone();
+  void refresh_public();
+  Sighting make_sighting(const rcss::Polar& rel) const;
+  Motion ball_motion() const;
+  Motion player_motion(const Track& t) const;
+  const ReachTable& reach(int type_id);
+  const ReachTable* reach_ptr(int type_id) const;
   bool flip() const { return game_.side() == rcss::Side::kRight; }
-  Vec2 relative_velocity(const rcss::Polar& rel) const;
+  bool frozen() const { return game_.play_mode().kind == rcss::PlayModeKind::kBeforeKickOff; }
 
+  WorldModelConfig config_;
   GameState game_;
   SelfState self_;
+  SelfLocalizer localizer_;
+  AngleBand head_band_;  // the head interval the next see starts from
   BallState ball_;
+  std::unique_ptr<TrackFilter> ball_filter_;
+  std::vector<Track> mates_, opps_;
   std::vector<PlayerState> teammates_, opponents_;
+  std::map<int, ReachTable> reach_;
+  ReachTable default_reach_;
   int last_see_time_ = -1;
   long last_see_cycle_ = -1;
-  double last_turn_moment_ = 0;
-  bool turned_ = false;
+  // Counters and commands of the previous cycle, to know what changed the body and the neck.
+  std::optional<rcss::SenseBodyMsg> last_sb_;
+  std::optional<double> sent_turn_, sent_neck_;
+  bool sent_kick_ = false;
+  Vec2 last_disp_rel_{0, 0};  // this cycle's dead-reckoned displacement, head frame
+  double disp_head_ = 0;      // head used for it
+  double view_angle_ = 120;
 };
 
 }  // namespace parallax::world

@@ -1,0 +1,290 @@
+// The two estimators. B0: centre of the band, replaced on every sighting, dead reckoning.
+// Denoiser: a Kalman prediction with a motion prior fitted on real play, cut to the exact
+// sighting region intersected with the worst-case reach region (denoising-notes.md).
+#include "world/track_filter.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "world/truncated_gaussian.h"
+
+namespace parallax::world {
+
+using geom::ConvexPolygon;
+using geom::Vec2;
+using Eigen::Matrix2d;
+using Vec4 = Eigen::Matrix<double, 4, 1>;
+using Mat4 = Eigen::Matrix<double, 4, 4>;
+
+ConvexPolygon Sighting::region() const {
+  const double lo = std::max(0.0, band.lo - self_margin), hi = band.hi + self_margin;
+  // The self margin also turns the sector sideways: a self error e moves the sector by e.
+  const double side = hi > 0 ? std::atan2(self_margin, std::max(hi, 1.0)) * geom::kRad2Deg : 0;
+  return ConvexPolygon::sector(origin, lo, hi, dir - dir_halfwidth - side, dir + dir_halfwidth + side);
+}
+
+namespace {
+
+bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+// ----------------------------------------------------------------------------- B0
+class BaselineFilter final : public TrackFilter {
+ public:
+  BaselineFilter(const Sighting& s) { observe(s, Motion{}); }
+  std::unique_ptr<TrackFilter> clone() const override { return std::make_unique<BaselineFilter>(*this); }
+
+  void predict(const Motion& m) override {
+    ++since_seen_;
+    if (m.frozen) return;
+    pos_ += vel_;
+    vel_ *= m.decay;
+  }
+  void observe(const Sighting& s, const Motion& m) override {
+    const Vec2 p = s.centre();
+    if (!finite(p)) return;
+    if (s.vel) {
+      vel_ = *s.vel;
+    } else if (seen_ && since_seen_ >= 1 && since_seen_ <= 3) {
+      // Difference of the last two sightings, as a post-decay velocity.
+      vel_ = (p - last_seen_) / since_seen_ * m.decay;
+    }
+    pos_ = last_seen_ = p;
+    seen_ = true;
+    since_seen_ = 0;
+    region_ = s.region();
+  }
+  void hear(const Vec2& pos, double, const std::optional<Vec2>& vel) override {
+    if (!finite(pos)) return;
+    pos_ = pos;
+    if (vel && finite(*vel)) vel_ = *vel;
+  }
+  void relocate(const Vec2& pos, double) override {
+    if (finite(pos)) pos_ = pos;
+  }
+  Vec2 pos() const override { return pos_; }
+  Vec2 vel() const override { return vel_; }
+  double pos_sigma() const override { return 0.1 + 0.5 * since_seen_; }
+  ConvexPolygon region() const override { return region_.translated(pos_ - last_seen_); }
+
+ private:
+  Vec2 pos_{0, 0}, vel_{0, 0}, last_seen_{0, 0};
+  bool seen_ = false;
+  int since_seen_ = 0;
+  ConvexPolygon region_;
+};
+
+// ------------------------------------------------------------------------ denoiser
+// Motion prior (match-01 truth): a player's displacement is 0.942 of the last one, plus noise
+// 0.147 m along and 0.078 m across the motion. Ball: server decay plus its movement noise.
+struct Prior {
+  double keep = 0.942, along = 0.147, across = 0.078, still = 0.11;
+  double ball_kick_sigma = 0.9;  // m/cycle per axis when a player may touch the ball
+};
+
+Matrix2d axis_cov(const Vec2& dir, double s_along, double s_across) {
+  const double n = dir.norm();
+  if (n < 1e-9) return Matrix2d::Identity() * (0.5 * (s_along * s_along + s_across * s_across));
+  const Vec2 u = dir / n, v(-u.y(), u.x());
+  return s_along * s_along * u * u.transpose() + s_across * s_across * v * v.transpose();
+}
+
+class DenoiserFilter final : public TrackFilter {
+ public:
+  DenoiserFilter(const Sighting& s, const Motion& m) : ball_(m.ball), decay_(m.decay) { reset(s, m); }
+  std::unique_ptr<TrackFilter> clone() const override { return std::make_unique<DenoiserFilter>(*this); }
+
+  void predict(const Motion& m) override {
+    decay_ = m.decay;
+    ++k_;
+    if (m.frozen) return;
+    Mat4 F = Mat4::Identity();
+    Mat4 Q = Mat4::Zero();
+    const Vec2 d = x_.tail<2>();
+    if (ball_) {
+      // p' = p + v + e, v' = decay (v + e): e is movement noise (|e| <= rand |v|) or a kick.
+      F.block<2, 2>(0, 2) = Matrix2d::Identity();
+      F.block<2, 2>(2, 2) = Matrix2d::Identity() * m.decay;
+      const double s = m.rand * d.norm() / std::sqrt(6.0);
+      Matrix2d E = Matrix2d::Identity() * (s * s + 1e-6);
+      if (m.kickable) E += Matrix2d::Identity() * (prior_.ball_kick_sigma * prior_.ball_kick_sigma);
+      kick_possible_ = kick_possible_ || m.kickable;
+      Q.block<2, 2>(0, 0) = E;
+      Q.block<2, 2>(0, 2) = m.decay * E;
+      Q.block<2, 2>(2, 0) = m.decay * E;
+      Q.block<2, 2>(2, 2) = m.decay * m.decay * E;
+      drift_ += d;
+    } else {
+      // p' = p + keep d + w, d' = keep d + w (d is the last displacement).
+      F.block<2, 2>(0, 2) = Matrix2d::Identity() * prior_.keep;
+      F.block<2, 2>(2, 2) = Matrix2d::Identity() * prior_.keep;
+      const Matrix2d W = d.norm() > 0.1 ? axis_cov(d, prior_.along, prior_.across)
+                                        : Matrix2d::Identity() * prior_.still * prior_.still;
+      Q << W, W, W, W;
+      drift_ += v_anchor_ * drift_gain_;
+      drift_gain_ *= m.decay;
+    }
+    x_ = F * x_;
+    P_ = F * P_ * F.transpose() + Q;
+    guard();
+  }
+
+  void observe(const Sighting& s, const Motion& m) override {
+    decay_ = m.decay;
+    // 1. velocity measurement (linear): sharp across the line of sight, coarse along it.
+    if (s.vel && finite(*s.vel)) {
+      const double scale = ball_ ? 1.0 : 1.0 / std::max(0.05, m.decay);
+      const Vec2 z = *s.vel * scale;
+      const Matrix2d R = axis_cov(geom::polar(1.0, s.dir), s.vel_sigma_along * scale,
+                                  s.vel_sigma_across * scale);
+      const Matrix2d S = P_.block<2, 2>(2, 2) + R;
+      const Eigen::Matrix<double, 4, 2> K = P_.block<4, 2>(0, 2) * S.inverse();
+      const Vec2 innov = z - x_.tail<2>();
+      // A velocity far off the prediction (a kick, a collision): take the measurement.
+      if (innov.dot(S.inverse() * innov) > 25.0) {
+        x_.tail<2>() = z;
+        P_.block<2, 2>(2, 2) = R;
+        P_.block<2, 2>(0, 2).setZero();
+        P_.block<2, 2>(2, 0).setZero();
+      } else {
+        x_ += K * innov;
+        P_ -= K * P_.block<2, 4>(2, 0);
+      }
+      guard();
+    }
+    // 2. position: the prior cut to the sighting region intersected with the reach region.
+    const ConvexPolygon sector = s.region();
+    ConvexPolygon domain = sector.intersect(reach_region(m));
+    if (domain.area() <= 0) domain = sector;
+    const Vec2 mu = x_.head<2>();
+    const Matrix2d Pxx = P_.block<2, 2>(0, 0);
+    Moments mo = truncated_moments(domain, mu, Pxx, s.dir, false);
+    if (!mo.ok) mo = truncated_moments(sector, mu, Pxx, s.dir, false);
+    if (!mo.ok) {
+      reset(s, m);
+      return;
+    }
+    // Moments of the joint: the displacement follows the position through their correlation.
+    const Eigen::Matrix<double, 2, 2> K = P_.block<2, 2>(2, 0) * Pxx.inverse();
+    x_.tail<2>() += K * (mo.mean - mu);
+    const Matrix2d Pdd = P_.block<2, 2>(2, 2) - K * P_.block<2, 2>(0, 2) + K * mo.cov * K.transpose();
+    x_.head<2>() = mo.mean;
+    P_.block<2, 2>(0, 0) = mo.cov;
+    P_.block<2, 2>(2, 0) = K * mo.cov;
+    P_.block<2, 2>(0, 2) = (K * mo.cov).transpose();
+    P_.block<2, 2>(2, 2) = Pdd;
+    guard();
+    anchor(sector.intersect(domain).empty() ? sector : domain);
+  }
+
+  void hear(const Vec2& pos, double sigma, const std::optional<Vec2>& vel) override {
+    if (!finite(pos) || !(sigma > 0)) return;
+    Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
+    H.block<2, 2>(0, 0) = Matrix2d::Identity();
+    const Matrix2d S = H * P_ * H.transpose() + Matrix2d::Identity() * sigma * sigma;
+    const Eigen::Matrix<double, 4, 2> K = P_ * H.transpose() * S.inverse();
+    x_ += K * (pos - x_.head<2>());
+    P_ -= K * H * P_;
+    if (vel && finite(*vel)) x_.tail<2>() = ball_ ? *vel : Vec2(*vel / std::max(0.05, decay_));
+    guard();
+  }
+
+  void relocate(const Vec2& pos, double sigma) override {
+    if (!finite(pos)) return;
+    const Vec2 shift = pos - x_.head<2>();
+    x_.head<2>() = pos;
+    P_.block<2, 2>(0, 0) += Matrix2d::Identity() * sigma * sigma;
+    region_ = region_.translated(shift);
+    guard();
+  }
+
+  Vec2 pos() const override { return x_.head<2>(); }
+  Vec2 vel() const override { return ball_ ? Vec2(x_.tail<2>()) : Vec2(x_.tail<2>() * decay_); }
+  double pos_sigma() const override { return std::sqrt(std::max(0.0, 0.5 * P_.block<2, 2>(0, 0).trace())); }
+  ConvexPolygon region() const override { return region_.translated(drift_); }
+
+ private:
+  // The worst-case region after k_ cycles: the last region moved by the drift and grown by the
+  // reach of k_ cycles (players) or by the movement noise, velocity error and kicks (ball).
+  ConvexPolygon reach_region(const Motion& m) const {
+    if (region_.empty() || k_ <= 0) return ConvexPolygon::circle(x_.head<2>(), 200.0, 8);
+    const double sv = std::sqrt(std::max(0.0, 0.5 * P_anchor_.block<2, 2>(2, 2).trace()));
+    if (ball_) {
+      double grow = 0.05 + 4.0 * sv * k_ + m.rand * 3.0 * k_;
+      if (kick_possible_) grow += 3.0 * k_;
+      return region_.translated(drift_).minkowski(ConvexPolygon::circle(Vec2(0, 0), grow, 16));
+    }
+    if (!m.reach) return region_.minkowski(ConvexPolygon::circle(Vec2(0, 0), 1.2 * k_, 16));
+    const double vel_err = 4.0 * sv * m.decay * k_;
+    if (vel_err > m.reach->unknown(k_)) {
+      return region_.minkowski(ConvexPolygon::circle(Vec2(0, 0), m.reach->unknown(k_) + 0.05, 16));
+    }
+    const ConvexPolygon dash = m.body ? m.reach->shape_with_body(k_, *m.body) : m.reach->shape(k_);
+    return region_.translated(drift_)
+        .minkowski(dash)
+        .minkowski(ConvexPolygon::circle(Vec2(0, 0), vel_err + 0.05, 8));
+  }
+
+  void anchor(const ConvexPolygon& r) {
+    region_ = r.size() > 40 ? ConvexPolygon::hull(r.vertices()) : r;
+    P_anchor_ = P_;
+    v_anchor_ = ball_ ? Vec2(x_.tail<2>()) : Vec2(x_.tail<2>() * decay_);
+    drift_ = Vec2(0, 0);
+    drift_gain_ = 1.0;
+    k_ = 0;
+    kick_possible_ = false;
+  }
+
+  void reset(const Sighting& s, const Motion& m) {
+    const ConvexPolygon sector = s.region();
+    const Moments mo = truncated_moments(sector, s.centre(), Matrix2d::Identity(), s.dir, true);
+    x_.head<2>() = mo.ok ? mo.mean : s.centre();
+    P_ = Mat4::Zero();
+    P_.block<2, 2>(0, 0) = mo.ok ? mo.cov : Matrix2d::Identity() * 0.25;
+    if (s.vel && finite(*s.vel)) {
+      const double scale = ball_ ? 1.0 : 1.0 / std::max(0.05, m.decay);
+      x_.tail<2>() = *s.vel * scale;
+      P_.block<2, 2>(2, 2) = axis_cov(geom::polar(1.0, s.dir), s.vel_sigma_along * scale,
+                                      s.vel_sigma_across * scale);
+    } else {
+      x_.tail<2>().setZero();
+      const double sv = ball_ ? 1.5 : 0.6;
+      P_.block<2, 2>(2, 2) = Matrix2d::Identity() * sv * sv;
+    }
+    guard();
+    anchor(sector);
+  }
+
+  // Keeps the state finite and the covariance symmetric and positive.
+  void guard() {
+    if (!x_.allFinite() || !P_.allFinite()) {
+      x_.tail<2>().setZero();
+      if (!x_.head<2>().allFinite()) x_.head<2>().setZero();
+      P_ = Mat4::Identity();
+    }
+    P_ = 0.5 * (P_ + P_.transpose()).eval();
+    for (int i = 0; i < 4; ++i) P_(i, i) = std::max(P_(i, i), 1e-8);
+  }
+
+  bool ball_;
+  double decay_;
+  Prior prior_;
+  Vec4 x_ = Vec4::Zero();
+  Mat4 P_ = Mat4::Identity();
+  Mat4 P_anchor_ = Mat4::Identity();
+  ConvexPolygon region_;  // region at the last sighting
+  Vec2 v_anchor_{0, 0};   // post-decay velocity then
+  Vec2 drift_{0, 0};      // drift of the velocity since then
+  double drift_gain_ = 1.0;
+  int k_ = 0;             // cycles since the last sighting
+  bool kick_possible_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<TrackFilter> make_filter(Estimator e, const Sighting& first, const Motion& m) {
+  if (e == Estimator::kBaseline) return std::make_unique<BaselineFilter>(first);
+  return std::make_unique<DenoiserFilter>(first, m);
+}
+
+}  // namespace parallax::world

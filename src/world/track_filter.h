@@ -1,0 +1,65 @@
+// One object's position estimate behind one interface, so the baseline (B0) and the denoiser
+// run on the same sightings: predict one cycle, observe a sighting, read estimate and region.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "geom/polygon.h"
+#include "world/reach_table.h"
+#include "world/vision_band.h"
+
+namespace parallax::world {
+
+// One sighting of a ball or player, in our frame.
+struct Sighting {
+  geom::Vec2 origin{0, 0};      // the observer's estimated position
+  double dir = 0;               // global direction of the sighting (degrees)
+  double dir_halfwidth = 0.5;   // rounding plus the head estimate's uncertainty
+  Band band;                    // exact band of true distances (before the self margin)
+  double self_margin = 0;       // widening for the self estimate's uncertainty (metres)
+  // Measured velocity (post-decay, global) from dist_chg/dir_chg, with 1-sigma errors along and
+  // across the line of sight.
+  std::optional<geom::Vec2> vel;
+  double vel_sigma_along = 0, vel_sigma_across = 0;
+
+  geom::Vec2 centre() const { return origin + geom::polar(band.mid(), dir); }
+  geom::ConvexPolygon region() const;
+};
+
+// How the object moves between cycles: the ball, or a player of a known (or default) type.
+struct Motion {
+  bool ball = false;
+  double decay = 0.4;          // ball_decay or player_decay
+  double rand = 0.1;           // ball_rand or player_rand
+  const ReachTable* reach = nullptr;  // players: reach of their type
+  std::optional<double> body;  // players: global body direction when known
+  bool kickable = false;       // ball: some player may touch it this cycle
+  bool frozen = false;         // nothing moves (before kick-off)
+};
+
+class TrackFilter {
+ public:
+  virtual ~TrackFilter() = default;
+  virtual std::unique_ptr<TrackFilter> clone() const = 0;
+
+  // Advance one cycle without a sighting.
+  virtual void predict(const Motion& m) = 0;
+  // Update with this cycle's sighting (after predict).
+  virtual void observe(const Sighting& s, const Motion& m) = 0;
+  // A heard or otherwise external position, with its 1-sigma error (communication hook).
+  virtual void hear(const geom::Vec2& pos, double sigma, const std::optional<geom::Vec2>& vel) = 0;
+  // Move the estimate (e.g. out of the view cone where the object was not seen).
+  virtual void relocate(const geom::Vec2& pos, double sigma) = 0;
+
+  virtual geom::Vec2 pos() const = 0;
+  virtual geom::Vec2 vel() const = 0;  // post-decay velocity, as the server prints it
+  virtual double pos_sigma() const = 0;
+  virtual geom::ConvexPolygon region() const = 0;
+};
+
+enum class Estimator { kBaseline, kDenoiser };
+
+std::unique_ptr<TrackFilter> make_filter(Estimator e, const Sighting& first, const Motion& m);
+
+}  // namespace parallax::world

@@ -1,0 +1,24 @@
+// Mean and covariance of a 2-D Gaussian restricted to a convex polygon (or of the uniform
+// distribution on it): the denoiser's "prediction inside the sighting region".
+#pragma once
+
+#include <Eigen/Core>
+
+#include "geom/polygon.h"
+
+namespace parallax::world {
+
+struct Moments {
+  bool ok = false;     // false when the polygon is empty or holds (almost) no prior mass
+  geom::Vec2 mean{0, 0};
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  double log_mass = -1e300;  // log of the prior mass inside (up to a constant), for weighting
+};
+
+// Midpoint quadrature on a grid aligned with `axis_deg` (the sighting direction, so that the
+// thin sector gets cells along its own axes). With `uniform` the Gaussian is ignored.
+Moments truncated_moments(const geom::ConvexPolygon& region, const geom::Vec2& mu,
+                          const Eigen::Matrix2d& cov, double axis_deg, bool uniform,
+                          int n_along = 12, int n_across = 9);
+
+}  // namespace parallax::world
