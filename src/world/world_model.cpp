@@ -355,16 +355,17 @@ void WorldModel::update_players(const rcss::SeeMsg& see) {
   // A numbered track makes a nearby anonymous track of the same team redundant.
   for (auto* list : {&mates_, &opps_}) {
     std::vector<Track>& l = *list;
-    l.erase(std::remove_if(l.begin(), l.end(),
-                           [&](const Track& a) {
-                             if (a.state.unum != 0 || a.updated) return false;
-                             for (const auto& t : l)
-                               if (t.state.unum != 0 && t.updated &&
-                                   geom::dist(t.filter->pos(), a.filter->pos()) < 2.0)
-                                 return true;
-                             return false;
-                           }),
-            l.end());
+    std::vector<char> drop(l.size(), 0);
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      if (l[i].state.unum != 0 || l[i].updated) continue;
+      for (const auto& t : l)
+        if (t.state.unum != 0 && t.updated && geom::dist(t.filter->pos(), l[i].filter->pos()) < 2.0)
+          drop[i] = 1;
+    }
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < l.size(); ++i)
+      if (!drop[i]) l[k++] = std::move(l[i]);
+    l.resize(k);
   }
 }
 

@@ -1,0 +1,58 @@
+// Replays recorded .ocl files through the world model (exactly the live player's code, no
+// network) and scores every cycle's estimates against the .rcg truth (denoising-notes.md).
+#pragma once
+
+#include <array>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "world/track_filter.h"
+
+namespace parallax::replay {
+
+struct ErrorStats {
+  long n = 0;
+  double mean = 0, median = 0, p90 = 0;
+};
+ErrorStats summarize(std::vector<float> errors);
+
+// Errors of one object class (self, ball, teammates, opponents), in metres.
+struct ClassErrors {
+  std::vector<float> seen, all, recent;
+  std::array<std::vector<float>, 4> seen_bands;  // 0-10, 10-20, 20-40, 40+ m from the observer
+  void append(const ClassErrors& o);
+};
+inline const char* kBandNames[4] = {"0-10", "10-20", "20-40", "40+"};
+inline const char* kClassNames[4] = {"self", "ball", "teammates", "opponents"};
+
+struct EstimatorErrors {
+  std::array<ClassErrors, 4> classes;  // in kClassNames order
+  void append(const EstimatorErrors& o);
+};
+
+struct ReplayOptions {
+  std::vector<world::Estimator> estimators{world::Estimator::kBaseline, world::Estimator::kDenoiser};
+  std::vector<std::string> sides{"left", "right"};
+  int max_players_per_side = 11;  // the first N observer files of each side (sorted by number)
+  bool use_commands = true;       // feed the .rcl commands to on_commands_sent, as live
+  int threads = 2;
+  std::string dump_path;          // CSV side,unum,cycle,estimator,object,x,y when set
+};
+
+struct ReplayReport {
+  long cycles = 0;  // play-on cycles in the truth
+  int observers = 0;
+  std::map<std::string, EstimatorErrors> estimators;  // "baseline", "denoiser"
+};
+
+// MATCH_DIR holds match.rcg(.gz), optionally match.rcl(.gz), left/*.ocl(.gz), right/*.ocl(.gz).
+// Throws std::runtime_error when the truth cannot be read.
+ReplayReport replay_match(const std::string& match_dir, const ReplayOptions& options);
+
+const char* estimator_name(world::Estimator e);
+void print_table(const ReplayReport& r, std::ostream& out);
+void write_json(const ReplayReport& r, std::ostream& out);
+
+}  // namespace parallax::replay
