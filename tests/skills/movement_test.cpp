@@ -1,0 +1,170 @@
+// Movement skills driven through the model's own step loop.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <random>
+
+#include "physics/reach.h"
+#include "skills/movement.h"
+#include "skills/sim.h"
+
+namespace parallax::skills {
+namespace {
+
+using test::Sim;
+
+// Runs go_to_point until it says "there"; returns the cycles used (-1 if it never arrives).
+int run_go_to(Sim& sim, const Vec2& target, double tol, int limit = 80) {
+  for (int n = 0; n <= limit; ++n) {
+    const auto c = go_to_point(sim.ctx(), target, tol);
+    if (!c) return n;
+    sim.step(c);
+  }
+  return -1;
+}
+
+TEST(GoToPoint, ExecutionTakesExactlyThePredictedCycles) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    Sim sim;
+    sim.type.player_decay = 0.4 + 0.1 * u(rng);
+    sim.type.inertia_moment = 5.0 + 25.0 * (sim.type.player_decay - 0.4);
+    sim.self.pos = Vec2(10 * u(rng), 10 * u(rng));
+    sim.self.vel = Vec2(0.3 * u(rng), 0.3 * u(rng));
+    sim.self.body = 180 * u(rng);
+    const Vec2 target(15 * u(rng), 15 * u(rng));
+    const double tol = 0.3 + 0.5 * (u(rng) + 1.0);
+    const int predicted = go_to_point_cycles(sim.ctx(), target, tol);
+    ASSERT_GE(predicted, 0);
+    EXPECT_EQ(run_go_to(sim, target, tol), predicted) << "case " << i;
+    EXPECT_LE((sim.self.pos - target).norm(), tol);
+  }
+}
+
+// Brute force over short command sequences (turns towards the target, dashes in 24 directions at
+// full or landing power): no sequence arrives earlier than the planner.
+int brute_force_min(const Sim& start, const Vec2& target, double tol, int depth) {
+  std::function<bool(const physics::PlayerState&, int)> search = [&](const physics::PlayerState& s,
+                                                                     int left) -> bool {
+    if ((s.pos - target).norm() <= tol) return true;
+    if (left == 0) return false;
+    std::vector<physics::PlayerCommand> options;
+    physics::PlayerCommand turn;
+    turn.action = physics::BodyAction::kTurn;
+    turn.moment = physics::turn_moment_for(start.type, s.vel,
+                                           geom::angle_diff_deg(geom::dir_deg(target - s.pos - s.vel), s.body));
+    options.push_back(turn);
+    for (int d = -180; d < 180; d += 15)
+      for (double p : {100.0, 50.0}) {
+        physics::PlayerCommand dash;
+        dash.action = physics::BodyAction::kDash;
+        dash.power = p;
+        dash.dir = d;
+        options.push_back(dash);
+      }
+    for (const auto& c : options)
+      if (search(physics::step_player(start.sp, start.type, s, c), left - 1)) return true;
+    return false;
+  };
+  for (int n = 0; n <= depth; ++n)
+    if (search(start.self, n)) return n;
+  return depth + 1;
+}
+
+TEST(GoToPoint, NoShortSequenceBeatsThePlanner) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0;
+  for (int i = 0; i < 40; ++i) {
+    Sim sim;
+    sim.self.body = 180 * u(rng);
+    sim.self.vel = Vec2(0.2 * u(rng), 0.2 * u(rng));
+    const Vec2 target = geom::polar(0.5 + 1.5 * (u(rng) + 1.0), 180 * u(rng));
+    const double tol = 0.5;
+    const int planned = go_to_point_cycles(sim.ctx(), target, tol);
+    if (planned > 3) continue;  // the brute force is exponential; short moves only
+    ++checked;
+    EXPECT_LE(planned, brute_force_min(sim, target, tol, planned)) << "case " << i;
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST(GoToPoint, SideStepUsesOmniDashInsteadOfTurning) {
+  Sim sim;
+  sim.self.body = 0;
+  const Vec2 target(0, 0.5);  // straight to the right, close
+  const auto c = go_to_point(sim.ctx(), target, 0.3);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->kind, rcss::CommandKind::kDash);
+  EXPECT_EQ(go_to_point_cycles(sim.ctx(), target, 0.3), 1);  // a turn first would need 2
+}
+
+TEST(Stop, OneDashCancelsAModerateVelocity) {
+  Sim sim;
+  sim.self.vel = Vec2(0.3, 0.1);
+  sim.self.body = 30;
+  sim.step(stop(sim.ctx()));
+  // Only the 1-degree dash direction step is left over.
+  EXPECT_LT(sim.self.vel.norm(), 0.32 * std::sin(0.5 * geom::kDeg2Rad) * sim.type.player_decay + 1e-9);
+  EXPECT_FALSE(stop(sim.ctx()));
+}
+
+TEST(Face, PointAndDirection) {
+  Sim sim;
+  sim.self.body = -100;
+  const Vec2 p(5, 5);
+  sim.step(face_point(sim.ctx(), p));
+  EXPECT_NEAR(geom::angle_diff_deg(sim.self.body, 45.0), 0.0, 1e-6);
+  EXPECT_FALSE(face_point(sim.ctx(), p));
+  // At speed a half turn takes several cycles, each the largest the inertia allows.
+  sim.self.vel = Vec2(0.8, 0);
+  sim.self.body = 0;
+  int n = 0;
+  while (auto c = face_direction(sim.ctx(), 180.0)) {
+    sim.step(c);
+    ASSERT_LT(++n, 10);
+  }
+  EXPECT_GT(n, 1);
+  EXPECT_NEAR(std::fabs(geom::angle_diff_deg(sim.self.body, 180.0)), 0.0, 1.0);
+}
+
+TEST(TurnNeck, HeadEndsUpOnTheTarget) {
+  Sim sim;
+  sim.self.body = 0;
+  sim.self.neck = 30;
+  const Vec2 p(3, -3);  // -45 degrees
+  sim.step(std::vector<rcss::Command>{*turn_neck_to(sim.ctx(), p, sim.self.body)});
+  EXPECT_NEAR(sim.self.neck, -45.0, 1e-6);
+  // Out of the neck's range: clamped to the limit.
+  EXPECT_NEAR(sim.self.neck + 0, -45.0, 1e-6);
+  const auto back = turn_neck_to(sim.ctx(), Vec2(-3, 0.1), sim.self.body);
+  ASSERT_TRUE(back);
+  sim.step(std::vector<rcss::Command>{*back});
+  EXPECT_DOUBLE_EQ(sim.self.neck, 90.0);
+}
+
+TEST(Stamina, PowerKeepsTheRecoveryThreshold) {
+  Sim sim;
+  EXPECT_DOUBLE_EQ(sustainable_dash_power(sim.ctx(), 100), 100.0);
+  sim.self.stamina = 2500;
+  const double p = sustainable_dash_power(sim.ctx(), 100);
+  EXPECT_LT(p, 100.0);
+  EXPECT_DOUBLE_EQ(sustainable_dash_power(sim.ctx(), 100, true), 100.0);
+  // Dashing at that power every cycle never drops below the threshold.
+  for (int i = 0; i < 300; ++i) {
+    const double pw = sustainable_dash_power(sim.ctx(), 100);
+    sim.step(rcss::cmd::dash(pw));
+    ASSERT_GT(sim.self.stamina, sim.sp.recover_dec_thr * sim.sp.stamina_max);
+  }
+  EXPECT_DOUBLE_EQ(sim.self.recovery, 1.0);
+  // Little capacity left late in the half: the power is rationed.
+  sim.self.stamina = 8000;
+  sim.self.capacity = 100;
+  SkillContext late = sim.ctx();
+  late.cycles_left_in_half = 1000;
+  EXPECT_LT(sustainable_dash_power(late, 100), 100.0);
+}
+
+}  // namespace
+}  // namespace parallax::skills
