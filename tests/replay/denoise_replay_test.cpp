@@ -1,0 +1,64 @@
+// The replay benchmark on recorded data: the bundled sample (always present) and a subset of
+// match-01's players (skipped without ../shared/data), asserting the denoiser's measured margins.
+#include "replay/denoise_replay.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "support/shared_data.h"
+
+namespace parallax::replay {
+namespace {
+
+double mean_of(const ReplayReport& r, const char* est, int cls, bool seen = true) {
+  const auto& c = r.estimators.at(est).classes[cls];
+  return summarize(seen ? c.seen : c.all).mean;
+}
+
+TEST(DenoiseReplay, BundledSampleRunsAndDenoiserBeatsBaseline) {
+  const std::string dir = std::string(PARALLAX_SOURCE_DIR) + "/data/sample";
+  ReplayOptions opt;
+  const ReplayReport r = replay_match(dir, opt);
+  EXPECT_GT(r.cycles, 300);
+  EXPECT_EQ(r.observers, 1);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_GT(r.estimators.at("denoiser").classes[c].seen.size(), 100u) << kClassNames[c];
+    EXPECT_LT(mean_of(r, "denoiser", c), mean_of(r, "baseline", c)) << kClassNames[c];
+  }
+  EXPECT_LT(mean_of(r, "denoiser", 0), 0.06);
+  std::ostringstream json;
+  write_json(r, json);
+  EXPECT_NE(json.str().find("\"seen_bands\""), std::string::npos);
+  EXPECT_NE(json.str().find("\"recent\""), std::string::npos);
+}
+
+TEST(DenoiseReplay, Match01SubsetMargins) {
+  const auto dir = test::shared_data_dir() / "match-01";
+  if (!std::filesystem::exists(dir / "match.rcg.gz")) GTEST_SKIP() << "no " << dir;
+  ReplayOptions opt;
+  opt.max_players_per_side = 3;
+  const ReplayReport r = replay_match(dir.string(), opt);
+  EXPECT_EQ(r.observers, 6);
+  // Self: well under 6 cm, and far below B0's flag-only average.
+  EXPECT_LT(mean_of(r, "denoiser", 0), 0.06);
+  // Ball, teammates, opponents when seen: clearly below B0.
+  EXPECT_LT(mean_of(r, "denoiser", 1), 0.85 * mean_of(r, "baseline", 1));
+  EXPECT_LT(mean_of(r, "denoiser", 2), mean_of(r, "baseline", 2) - 0.07);
+  EXPECT_LT(mean_of(r, "denoiser", 3), mean_of(r, "baseline", 3) - 0.07);
+  // In every distance band, not worse than B0 by more than a centimetre.
+  for (int c = 2; c <= 3; ++c)
+    for (int b = 0; b < 3; ++b) {
+      const auto& d = r.estimators.at("denoiser").classes[c].seen_bands[b];
+      const auto& z = r.estimators.at("baseline").classes[c].seen_bands[b];
+      if (d.size() < 200) continue;
+      EXPECT_LT(summarize(d).mean, summarize(z).mean + 0.01) << kClassNames[c] << " " << kBandNames[b];
+    }
+  // Opponents 1-3 cycles after a sighting: at least 20 % below B0.
+  const auto& od = r.estimators.at("denoiser").classes[3].recent;
+  const auto& ob = r.estimators.at("baseline").classes[3].recent;
+  EXPECT_LT(summarize(od).mean, 0.8 * summarize(ob).mean);
+}
+
+}  // namespace
+}  // namespace parallax::replay
