@@ -31,22 +31,43 @@ InterceptResult intercept(const ServerParams& sp, const PlayerType& type, const 
     r.ball_pos = path[0];
     return r;
   }
-  // Nobody covers more than the type's top speed per cycle beyond his drift: skips most n cheaply.
-  const double vmax = type.player_speed_max;
   const int last = std::min<int>(opt.max_cycles, static_cast<int>(path.size()) - 1);
+  // How far n full dashes straight ahead carry him from rest (his current velocity is in the
+  // drift term): nobody gets farther than that beyond his drift, which skips most n cheaply.
+  std::vector<double> from_rest(last + 1, 0.0);
+  {
+    const double a = std::min(sp.player_accel_max, opt.max_power * type.dash_power_rate * type.effort_max);
+    double v = 0.0;
+    for (int n = 1; n <= last; ++n) {
+      v = std::min(type.player_speed_max, v + a);
+      from_rest[n] = from_rest[n - 1] + v;
+      v *= type.player_decay;
+    }
+  }
+  ReachPlan plan;
+  plan.mode = ReachMode::kAuto;
   for (int n = 1; n <= last; ++n) {
-    const Vec2& b = path[n];
-    if ((drift_pos(type, s, n) - b).norm() - radius > vmax * n) continue;
-    ReachPlan plan;
+    if ((drift_pos(type, s, n) - path[n]).norm() - radius > from_rest[n] + 1e-6) continue;
     // One Markov policy (kAuto) for everyone: re-running it next cycle towards the same ball
-    // position gives the same commands, so the count is what executing the plan takes.
-    for (ReachMode m : {ReachMode::kAuto}) {
-      if (reach_in_exactly(sp, type, s, b, m, ro, n, &plan)) {
-        r.cycles = n;
+    // position gives the same commands. The ball counts as reached at the first cycle the
+    // player is within the radius of it, even before cycle n (he may cross its path early).
+    PlayerState p = s;
+    plan = ReachPlan{};
+    for (int k = 1; k <= n; ++k) {
+      const PlayerCommand c = reach_command(sp, type, p, path[n], ReachMode::kAuto, ro);
+      if (k == 1) plan.first = c;
+      if (c.action == BodyAction::kTurn) ++plan.turns;
+      if (c.action == BodyAction::kDash) ++plan.dashes;
+      p = step_player(sp, type, p, c);
+      const double gap = (p.pos - path[k]).norm();
+      if (gap > radius && (drift_pos(type, p, n - k) - path[n]).norm() - radius > from_rest[n - k] + 1e-6)
+        break;  // path[n] is out of reach now: give up on this n
+      if (gap <= radius) {
+        r.cycles = k;
         r.turns = plan.turns;
         r.dashes = plan.dashes;
-        r.mode = m;
-        r.ball_pos = b;
+        r.mode = ReachMode::kAuto;
+        r.ball_pos = path[k];
         r.first = plan.first;
         return r;
       }

@@ -1,0 +1,109 @@
+// Interception: the predicted cycles equal what the simulated player needs when he executes the
+// intercept skill every cycle; the table ranks players.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "physics/intercept.h"
+#include "skills/intercept.h"
+#include "skills/sim.h"
+
+namespace parallax::skills {
+namespace {
+
+using test::Sim;
+
+rcss::PlayerType random_type(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  rcss::PlayerType t = rcss::default_player_type(rcss::ServerParams{});
+  const double d1 = -0.1 + 0.2 * u(rng);
+  t.player_decay = 0.4 + d1;
+  t.inertia_moment = 5.0 + 25.0 * d1;
+  const double d2 = -0.0012 + 0.002 * u(rng);
+  t.dash_power_rate = 0.006 + d2;
+  t.kickable_margin = 0.6 + 0.2 * u(rng);
+  return t;
+}
+
+TEST(Intercept, PredictionEqualsTheCyclesTheSimulatedPlayerNeeds) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int reached = 0, equal = 0;
+  for (int i = 0; i < 200; ++i) {
+    Sim sim;
+    sim.type = random_type(rng);
+    sim.self.pos = Vec2(10 * u(rng), 10 * u(rng));
+    sim.self.vel = Vec2(0.2 * u(rng), 0.2 * u(rng));
+    sim.self.body = 180 * u(rng);
+    sim.ball.pos = Vec2(10 * u(rng), 10 * u(rng));
+    sim.ball.vel = geom::polar(0.5 + 1.0 * (u(rng) + 1.0), 180 * u(rng));
+    const physics::InterceptResult pred = self_intercept(sim.ctx());
+    if (pred.cycles < 0) continue;
+    ++reached;
+    const double radius = sim.type.kickable_area(sim.sp) - physics::InterceptOptions{}.control_buffer;
+    int actual = -1;
+    for (int n = 0; n <= 60; ++n) {
+      if ((sim.ball.pos - sim.self.pos).norm() <= radius) {
+        actual = n;
+        break;
+      }
+      sim.step(intercept(sim.ctx()));
+    }
+    // Never later than predicted; re-planning each cycle may occasionally find a cycle sooner.
+    ASSERT_GE(actual, 0) << "case " << i;
+    EXPECT_LE(actual, pred.cycles) << "case " << i;
+    equal += actual == pred.cycles;
+  }
+  RecordProperty("reached", reached);
+  RecordProperty("exact", equal);
+  EXPECT_GT(reached, 120);
+  EXPECT_GE(equal, reached * 97 / 100) << equal << " of " << reached << " exact";
+}
+
+TEST(Intercept, CountsTurnsAndDashes) {
+  rcss::ServerParams sp;
+  const auto t = rcss::default_player_type(sp);
+  physics::PlayerState s;
+  s.body = 90;  // side-on to a ball that rests 10 m ahead along +x
+  const auto path = physics::ball_path(sp, {Vec2(10, 0), Vec2::Zero()}, 50);
+  const auto r = physics::intercept(sp, t, s, path);
+  EXPECT_EQ(r.turns, 1);
+  EXPECT_EQ(r.cycles, r.turns + r.dashes);
+  EXPECT_GT(r.dashes, 4);
+  // The same ball 0.8 m away is already kickable.
+  const auto near = physics::ball_path(sp, {Vec2(0.8, 0), Vec2::Zero()}, 50);
+  EXPECT_EQ(physics::intercept(sp, t, s, near).cycles, 0);
+}
+
+TEST(InterceptTable, FindsTheFastestOfEachSide) {
+  rcss::ServerParams sp;
+  const auto t = rcss::default_player_type(sp);
+  std::vector<physics::InterceptPlayer> players;
+  auto add = [&](Vec2 pos, bool mate, bool self) {
+    physics::InterceptPlayer p;
+    p.state.pos = pos;
+    p.type = &t;
+    p.teammate = mate;
+    p.self = self;
+    players.push_back(p);
+  };
+  add(Vec2(-10, 0), true, true);
+  add(Vec2(0, 5), true, false);
+  add(Vec2(3, -2), false, false);
+  add(Vec2(30, 0), false, false);
+  physics::InterceptTable table;
+  table.update(sp, {Vec2(0, 0), Vec2(1.5, 0)}, players);
+  EXPECT_EQ(table.fastest_teammate(), 1);
+  EXPECT_EQ(table.fastest_opponent(), 2);
+  EXPECT_EQ(table.self_index(), 0);
+  EXPECT_LT(table.opponent_cycles(), table.self_cycles());
+  EXPECT_GT(table.results()[3].cycles, table.results()[2].cycles);
+  // The fastest type of a list is the one with the highest top speed.
+  std::vector<rcss::PlayerType> types(2, t);
+  types[1].dash_power_rate = 0.0068;
+  types[1].id = 1;
+  EXPECT_EQ(physics::fastest_type(sp, types).id, 1);
+}
+
+}  // namespace
+}  // namespace parallax::skills
