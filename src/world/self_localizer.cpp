@@ -131,7 +131,7 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
 
   // 3. Denoiser: candidate heads across the interval, each weighted by the prior mass in its
   // flag region; the estimate is the weighted mean of the prior's mean inside each region.
-  const int n = head.half < 0.02 ? 1 : 7;
+  const int n = head.half < 0.02 ? 1 : 15;
   struct Cand {
     double head;
     ConvexPolygon region;
@@ -184,7 +184,7 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
   fix.pos = psum / wsum;
   fix.head = geom::normalize_deg(head.centre + hsum / wsum);
   const double step = n == 1 ? 0.0 : head.half * 2.0 / (n - 1);
-  fix.head_half = std::max(0.05, 0.5 * (hmax - hmin) + 0.5 * step);
+  fix.head_half = std::max(0.2, 0.5 * (hmax - hmin) + 0.5 * step);
   mean_ = fix.pos;
   cov_ = second / wsum - fix.pos * fix.pos.transpose();
   cov_ = 0.5 * (cov_ + cov_.transpose()).eval();

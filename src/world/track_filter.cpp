@@ -79,7 +79,7 @@ class BaselineFilter final : public TrackFilter {
 // 0.147 m along and 0.078 m across the motion. Ball: server decay plus its movement noise.
 struct Prior {
   double keep = 0.942, along = 0.147, across = 0.078, still = 0.11;
-  double ball_kick_sigma = 0.9;  // m/cycle per axis when a player may touch the ball
+  double ball_kick_sigma = 0.35;  // m/cycle per axis when a player may touch the ball
 };
 
 Matrix2d axis_cov(const Vec2& dir, double s_along, double s_across) {

@@ -229,7 +229,7 @@ Sighting WorldModel::make_sighting(const rcss::Polar& rel) const {
   Sighting s;
   s.origin = self_.pos;
   s.dir = geom::normalize_deg(self_.head() + rel.dir);
-  s.dir_halfwidth = 0.5 + std::min(self_.head_half, 5.0);
+  s.dir_halfwidth = 0.5 + 0.5 * std::min(self_.head_half, 5.0);
   if (self_.focus_dist > 1e-6) {
     const Vec2 focus = polar(self_.focus_dist, self_.head() + self_.focus_dir);
     s.band = invert_distance_focus(rel.dist, game_.server().quantize_step, focus, s.dir, s.dir_halfwidth);
