@@ -65,6 +65,7 @@ if(PARALLAX_TESTS)
   target_compile_definitions(parallax_tests PRIVATE
     PARALLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PARALLAX_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(parallax_tests parallax_player parallax_coach)
   include(GoogleTest)
   gtest_discover_tests(parallax_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()

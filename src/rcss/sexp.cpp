@@ -21,7 +21,10 @@ std::optional<double> SExp::number() const {
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(begin, &end);
-  if (end != begin + text.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
+  if (end != begin + text.size() || !std::isfinite(v)) return std::nullopt;
+  // Underflow (the server prints denormals such as 1.0457e-308) is a number near zero; overflow
+  // is not a number the server would send.
+  if (errno == ERANGE && std::fabs(v) >= 1.0) return std::nullopt;
   // strtod also accepts "inf", "nan" and hex; the server never prints those.
   for (char c : text) {
     if (!((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E'))

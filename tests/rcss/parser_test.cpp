@@ -187,6 +187,11 @@ TEST(Parser, SmallMessages) {
       "((p \"HeliosA\" 1 goalie) -49 0 0 0 -6 0) ((p \"B\" 2) -6 -37 0.1 0 90 10 30 k y))",
       Receiver::kCoach);
   ASSERT_EQ(g.players.size(), 2u);
+  // Denormals the server prints (seen live) are numbers, not errors; overflow is rejected.
+  auto tiny = parse_as<SeeGlobalMsg>(
+      "(see_global 484 ((b) -19.9 11.6 1.0457e-308 -1e-320))", Receiver::kCoach);
+  EXPECT_NEAR(tiny.ball_vx, 0.0, 1e-300);
+  EXPECT_FALSE(parse_message("(see 1 ((b) 1e999 1))").message.has_value());
   EXPECT_TRUE(g.players[0].goalie);
   EXPECT_TRUE(g.players[1].kicking);
   EXPECT_EQ(*g.players[1].point_dir, 30);
