@@ -100,6 +100,20 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
     if (head_prior.known()) rough = mean_position(see, flip, head_prior.centre).value_or(rough);
     double h = *head_from_line(*line, rough, flip);
     if (auto p = mean_position(see, flip, h)) h = *head_from_line(*line, *p, flip);
+    // Near a line (or outside the pitch) the side is ambiguous and the head may be off by 180
+    // or belong to the other line: keep the first candidate the flags agree with.
+    if (flag_region(see, flip, h, 1.0).empty()) {
+      for (const auto& l : see.lines) {
+        for (double turn : {0.0, 180.0}) {
+          const double c = geom::normalize_deg(*head_from_line(l, rough, flip) + turn);
+          if (!flag_region(see, flip, c, 1.0).empty()) {
+            h = c;
+            goto found;
+          }
+        }
+      }
+    }
+  found:
     const AngleBand from_line{h, 0.5};
     if (estimator_ == Estimator::kBaseline || !head_prior.known()) {
       head = from_line;
