@@ -2,9 +2,40 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
+#include <sstream>
+
+#include <unistd.h>
 
 namespace parallax::agent {
+
+void RuntimeStats::on_cycle() {
+  ++cycles_;
+  if (cycles_ == 1) rss_first_kb_ = current_rss_kb();
+  if (cycles_ == 100) rss_100_kb_ = current_rss_kb();
+}
+
+long RuntimeStats::current_rss_kb() {
+  std::ifstream statm("/proc/self/statm");
+  long size = 0, resident = 0;
+  if (!(statm >> size >> resident)) return 0;
+  return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+long RuntimeStats::peak_rss_kb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) {
+      std::istringstream in(line.substr(6));
+      long kb = 0;
+      in >> kb;
+      return kb;
+    }
+  }
+  return 0;
+}
 
 void RuntimeStats::on_decision(double think_ms, bool body_sent, bool play_on) {
   think_ms_.push_back(static_cast<float>(think_ms));
@@ -33,7 +64,9 @@ void RuntimeStats::print(std::ostream& out, const std::string& who) const {
       << ", play_on cycles " << play_on_decisions_ << ", play_on cycles without body command "
       << play_on_without_body_ << ", think ms median " << think_percentile(0.5) << " p99 "
       << think_percentile(0.99) << " max " << think_max() << ", unparsed messages "
-      << parse_failures_ << ", server errors " << server_errors_ << "\n";
+      << parse_failures_ << ", server errors " << server_errors_ << ", rss kB first cycle "
+      << rss_first_kb_ << " cycle 100 " << rss_100_kb_ << " exit " << current_rss_kb() << " peak "
+      << peak_rss_kb() << "\n";
 }
 
 }  // namespace parallax::agent

@@ -1,15 +1,18 @@
 // What a player measures about itself while playing, printed at exit: cycles, body commands,
-// cycles without a body command in play-on, think time, and messages it could not parse.
+// cycles without a body command in play-on, think time, messages it could not parse, and its
+// resident memory (at the first cycle, after 100 cycles, at exit, and the peak) to show it stays
+// flat over a match.
 #pragma once
 
 #include <ostream>
+#include <string>
 #include <vector>
 
 namespace parallax::agent {
 
 class RuntimeStats {
  public:
-  void on_cycle() { ++cycles_; }
+  void on_cycle();
   void on_decision(double think_ms, bool body_sent, bool play_on);
   void on_parse_failure() { ++parse_failures_; }
   void on_server_error() { ++server_errors_; }
@@ -24,11 +27,18 @@ class RuntimeStats {
   double think_percentile(double q) const;
   double think_max() const;
 
+  // Resident set size in kB, from /proc/self (0 where that is unavailable).
+  static long current_rss_kb();
+  static long peak_rss_kb();
+  long rss_first_cycle_kb() const { return rss_first_kb_; }
+  long rss_cycle100_kb() const { return rss_100_kb_; }
+
   void print(std::ostream& out, const std::string& who) const;
 
  private:
   long cycles_ = 0, body_commands_ = 0, play_on_decisions_ = 0, play_on_without_body_ = 0;
   long parse_failures_ = 0, server_errors_ = 0;
+  long rss_first_kb_ = 0, rss_100_kb_ = 0;
   std::vector<float> think_ms_;
 };
 

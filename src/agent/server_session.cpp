@@ -1,6 +1,8 @@
 #include "agent/server_session.h"
 
+#include <algorithm>
 #include <csignal>
+#include <exception>
 #include <iostream>
 
 namespace parallax::agent {
@@ -31,7 +33,18 @@ int ServerSession::run(DatagramHandler on_datagram) {
   udp_.send(init_command_);
   arm_init_retry();
   arm_watchdog();
-  io_.run();
+  // A handler that throws (a bug met by an unexpected message) must not end the match: Asio lets
+  // run() be called again after an exception escapes a handler, and the other handlers stay armed.
+  while (!finished_) {
+    try {
+      io_.run();
+      break;
+    } catch (const std::exception& e) {
+      ++exceptions_;
+      std::cerr << "warning: " << cfg_.who << ": exception while handling a message: " << e.what()
+                << "; skipped\n";
+    }
+  }
   return exit_code_;
 }
 
@@ -48,14 +61,25 @@ void ServerSession::arm_watchdog() {
   watchdog_.expires_after(100ms);
   watchdog_.async_wait([this](const boost::system::error_code& ec) {
     if (ec || finished_) return;
-    const double silent =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_message_).count();
-    if (silent > cfg_.server_timeout_s) {
+    const auto now = std::chrono::steady_clock::now();
+    const double silent = std::chrono::duration<double>(now - last_message_).count();
+    const double limit =
+        connected_ ? std::min(cfg_.server_timeout_s, cfg_.lost_after_s) : cfg_.server_timeout_s;
+    if (silent > limit) {
       finish(connected_ ? 0 : 1,
              cfg_.who + ": no message from the server for " + std::to_string(silent).substr(0, 4) +
                  " s; exiting",
              false);
       return;
+    }
+    const double probe_after = std::min(cfg_.probe_after_s, cfg_.server_timeout_s / 2);
+    if (connected_ && silent > probe_after &&
+        (probes_ == 0 || last_probe_ < last_message_ || now - last_probe_ >= 500ms)) {
+      // (done) is a no-op for a live server outside its wait for think answers; a closed port
+      // makes the kernel report "connection refused" on our connected socket.
+      udp_.send("(done)");
+      last_probe_ = now;
+      ++probes_;
     }
     arm_watchdog();
   });

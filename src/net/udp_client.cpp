@@ -31,7 +31,20 @@ void UdpClient::send(std::string_view text) {
   datagram.push_back('\0');
   boost::system::error_code ec;
   socket_.send_to(asio::buffer(datagram), peer_, 0, ec);
-  if (ec) std::cerr << "warning: send failed: " << ec.message() << "\n";
+  if (!ec) return;
+  if (ec == asio::error::connection_refused && peer_known_) {
+    // The kernel reported an earlier ICMP port unreachable on this send: the server is gone.
+    report_lost();
+    return;
+  }
+  std::cerr << "warning: send failed: " << ec.message() << "\n";
+}
+
+void UdpClient::report_lost() {
+  if (lost_reported_ || !lost_handler_) return;
+  lost_reported_ = true;
+  // Never from inside send(): the caller may still be in the middle of a handler.
+  asio::post(socket_.get_executor(), [this] { lost_handler_("the server's port is closed"); });
 }
 
 void UdpClient::start(Handler on_datagram, LostHandler on_lost) {
@@ -51,6 +64,11 @@ bool UdpClient::from_server(const udp::endpoint& from) {
     // The first reply comes from the server's socket dedicated to us: talk to it from now on.
     peer_ = from;
     peer_known_ = true;
+    // Connected, the socket gets the ICMP errors of its datagrams reported (Linux drops them for
+    // unconnected UDP sockets), and the kernel itself filters out every other sender.
+    boost::system::error_code ec;
+    socket_.connect(peer_, ec);
+    if (ec) std::cerr << "warning: connect to the server's port failed: " << ec.message() << "\n";
     return true;
   }
   return from == peer_ || from == init_endpoint_;
@@ -70,7 +88,7 @@ void UdpClient::receive() {
           }
         } else if (ec == asio::error::connection_refused) {
           // ICMP port unreachable: once the server has answered, this means it is gone.
-          if (peer_known_ && lost_handler_) lost_handler_("the server's port is closed");
+          if (peer_known_) report_lost();
         } else {
           std::cerr << "warning: receive failed: " << ec.message() << "\n";
         }

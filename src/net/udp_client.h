@@ -1,6 +1,8 @@
 // The only code that touches sockets: one UDP socket talking to rcssserver with Boost.Asio.
 // After the first reply it sends to the port that reply came from (the server's dedicated port
-// for this client) and ignores datagrams from anywhere but the server.
+// for this client), connects the socket to it (so ICMP port unreachable is reported as
+// "connection refused" once the server is gone) and ignores datagrams from anywhere but the
+// server.
 #pragma once
 
 #include <boost/asio.hpp>
@@ -31,6 +33,7 @@ class UdpClient {
  private:
   void receive();
   bool from_server(const boost::asio::ip::udp::endpoint& from);
+  void report_lost();
 
   boost::asio::ip::udp::socket socket_;
   boost::asio::ip::udp::endpoint init_endpoint_;  // where (init ...) goes
@@ -41,6 +44,7 @@ class UdpClient {
   Handler handler_;
   LostHandler lost_handler_;
   long foreign_ = 0;
+  bool lost_reported_ = false;
 };
 
 }  // namespace parallax::net
