@@ -20,6 +20,9 @@ class PlayerAgent {
   // This cycle's commands (at most one body command), already noted in the world model.
   std::vector<rcss::Command> decide();
 
+  // Notable decisions of the last decide(), for the log.
+  std::vector<std::string> take_events() { return decision_.take_events(); }
+
   const world::WorldModel& world() const { return world_; }
   world::WorldModel& world() { return world_; }
   // Cycles between two sees for the current view width (v18 synchronous see).

@@ -17,7 +17,7 @@ class PlayerRunner {
   PlayerRunner(const PlayerOptions& opts, tactics::Formation formation)
       : opts_(opts),
         session_(opts.session, init_command(opts)),
-        agent_(world::WorldModel(opts.team), std::move(formation)),
+        agent_(world::WorldModel(opts.team, world_config(opts)), std::move(formation)),
         clock_(opts.clock),
         timer_(session_.io()),
         recorder_(opts.record_dir, opts.team) {
@@ -32,6 +32,12 @@ class PlayerRunner {
   }
 
  private:
+  static world::WorldModelConfig world_config(const PlayerOptions& o) {
+    world::WorldModelConfig c;
+    c.estimator = o.estimator == "baseline" ? world::Estimator::kBaseline : world::Estimator::kDenoiser;
+    return c;
+  }
+
   static std::string init_command(const PlayerOptions& o) {
     if (o.reconnect_unum > 0) return rcss::cmd::reconnect(o.team, o.reconnect_unum).text;
     return rcss::cmd::init_player(o.team, o.version, o.goalie).text;
@@ -95,6 +101,7 @@ class PlayerRunner {
     clock_.mark_decided();
     const auto start = std::chrono::steady_clock::now();
     const auto cmds = agent_.decide();
+    for (const auto& e : agent_.take_events()) std::cerr << "event " << who() << " " << e << "\n";
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     bool body = false;

@@ -105,13 +105,15 @@ const PlayerType& fastest_type(const ServerParams& sp, const std::vector<PlayerT
   static const PlayerType fallback = rcss::default_player_type(ServerParams{});
   if (types.empty()) return fallback;
   const PlayerType* best = &types[0];
-  for (const PlayerType& t : types) {
-    const double a = t.real_speed_max(sp), b = best->real_speed_max(sp);
-    if (a > b + 1e-9 || (a > b - 1e-9 && t.dash_power_rate * t.effort_max >
-                                             best->dash_power_rate * best->effort_max))
-      best = &t;
-  }
+  for (const PlayerType& t : types)
+    if (faster_type(sp, t, *best)) best = &t;
   return *best;
+}
+
+bool faster_type(const ServerParams& sp, const PlayerType& a, const PlayerType& b) {
+  const double va = a.real_speed_max(sp), vb = b.real_speed_max(sp);
+  return va > vb + 1e-9 ||
+         (va > vb - 1e-9 && a.dash_power_rate * a.effort_max > b.dash_power_rate * b.effort_max);
 }
 
 }  // namespace parallax::physics

@@ -69,5 +69,7 @@ class InterceptTable {
 // The type with the highest top speed (ties: the stronger dash), for opponents whose type is
 // unknown when erring towards "he gets there first" is the safe choice.
 const PlayerType& fastest_type(const ServerParams& sp, const std::vector<PlayerType>& types);
+// The order fastest_type uses: true when `a` is faster than `b`.
+bool faster_type(const ServerParams& sp, const PlayerType& a, const PlayerType& b);
 
 }  // namespace parallax::physics

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tactics/basic_actions.h"
+#include "physics/intercept.h"
+#include "skills/intercept.h"
+#include "skills/kick.h"
+#include "skills/movement.h"
+#include "tactics/skill_bridge.h"
 
 namespace parallax::tactics {
 
@@ -16,6 +20,32 @@ const Vec2 kOurGoal(-52.5, 0.0);
 
 bool in_our_penalty_area(const Vec2& p, double margin) {
   return p.x() < -36.0 + margin && std::fabs(p.y()) < 20.16 + margin;
+}
+
+// Turn towards `target`, or dash there; nullopt when within `tol`.
+std::optional<rcss::Command> go_to(const world::WorldModel& wm, const Vec2& target, double tol,
+                                   double power) {
+  return skills::go_to_point(make_skill_context(wm), target, tol, power);
+}
+
+// A body command that keeps facing `target` (a zero turn when already facing it, so the cycle
+// still has its body command).
+rcss::Command face(const world::WorldModel& wm, const Vec2& target) {
+  if (auto c = skills::face_point(make_skill_context(wm), target)) return *c;
+  return rcss::cmd::turn(0);
+}
+
+// Kick so that the ball leaves at `speed` towards `target` (up to three kicks; this cycle's one).
+rcss::Command kick_to(const world::WorldModel& wm, const Vec2& target, double speed) {
+  const Vec2 vel = geom::polar(speed, geom::dir_deg(target - wm.ball().pos));
+  const auto ctx = make_skill_context(wm);
+  if (auto c = skills::kick_to_velocity(ctx, vel)) return *c;
+  if (auto c = skills::fastest_kick(ctx, geom::dir_deg(vel)).first()) return *c;
+  return rcss::cmd::kick(100, geom::angle_diff_deg(geom::dir_deg(vel), wm.self().body));
+}
+
+double dash_power(const world::WorldModel& wm, double wanted, bool urgent) {
+  return skills::sustainable_dash_power(make_skill_context(wm), wanted, urgent);
 }
 
 // Cycles of a set play we wait before kicking, so teammates can take their positions.
@@ -53,23 +83,51 @@ int TeamDecision::nearest_teammate_to_ball(const world::WorldModel& wm, bool inc
 }
 
 bool TeamDecision::i_am_fastest(const world::WorldModel& wm, int* my_cycles) const {
-  const auto& sp = wm.game().server();
-  const double my_speed = wm.game().self_type().real_speed_max(sp);
-  const int mine = estimate_intercept(wm, wm.self().pos, my_speed).cycles;
+  (void)wm;
+  const int self = table_.self_index();
+  if (self < 0) return false;
+  const int mine = table_.results()[static_cast<std::size_t>(self)].cycles;
   if (my_cycles) *my_cycles = mine;
-  for (const auto& t : wm.teammates()) {
-    if (t.age > 4 || t.goalie) continue;
-    const int theirs = estimate_intercept(wm, t.pos, 1.0).cycles;
+  if (mine < 0) return false;
+  const auto& rows = table_rows_;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (!rows[i].teammate || rows[i].self || rows[i].unum == 1) continue;  // the goalie stays home
+    const int theirs = table_.results()[i].cycles;
+    if (theirs < 0) continue;
     // Ties go to the lower number so exactly one player goes.
-    if (theirs < mine || (theirs == mine && t.unum != 0 && t.unum < wm.game().unum()))
+    if (theirs < mine || (theirs == mine && rows[i].unum != 0 && rows[i].unum < rows[0].unum))
       return false;
   }
   return true;
 }
 
+bool TeamDecision::goalie_fastest(const world::WorldModel& wm, int* my_cycles) const {
+  const int self = table_.self_index();
+  if (self < 0) return false;
+  const int mine = table_.results()[static_cast<std::size_t>(self)].cycles;
+  if (my_cycles) *my_cycles = mine;
+  if (mine < 0) return false;
+  for (std::size_t i = 0; i < table_rows_.size(); ++i) {
+    const int theirs = table_.results()[i].cycles;
+    if (table_rows_[i].teammate && !table_rows_[i].self && theirs >= 0 && theirs < mine) return false;
+  }
+  return true;
+}
+
+std::optional<rcss::Command> TeamDecision::intercept(const world::WorldModel& wm, int predicted) {
+  const long now = wm.game().cycles_sensed();
+  if (now - last_intercept_cycle_ > 1) {  // a new intercept episode: log the prediction
+    events_.push_back("intercept time " + std::to_string(wm.game().time()) + " predicted " +
+                      std::to_string(predicted));
+  }
+  last_intercept_cycle_ = now;
+  if (auto c = skills::intercept(make_skill_context(wm))) return c;
+  return face(wm, wm.ball().pos);
+}
+
 std::optional<rcss::Command> TeamDecision::position(const world::WorldModel& wm, Vec2 target) {
   const double d = geom::dist(wm.self().pos, target);
-  const double power = stamina_aware_power(wm, d > 5.0 ? 100.0 : 60.0);
+  const double power = dash_power(wm, d > 5.0 ? 100.0 : 60.0, false);
   if (auto c = go_to(wm, target, 1.0, power)) return c;
   return face(wm, wm.ball().known() ? wm.ball().pos : kTheirGoal);
 }
@@ -165,7 +223,7 @@ std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel&
     set_play_kick_cycle_ = g.cycles_sensed();
     return on_ball(wm);
   }
-  if (auto c = go_to(wm, ball, 0.7, 100.0, 8.0)) return c;
+  if (auto c = go_to(wm, ball, 0.7, 100.0)) return c;
   return face(wm, kTheirGoal);
 }
 
@@ -208,13 +266,10 @@ std::optional<rcss::Command> TeamDecision::goalie_play(const world::WorldModel& 
     return kick_to(wm, target, 3.0);
   }
   int my_cycles = 0;
-  if (play_on && in_our_penalty_area(ball, 2.0) && i_am_fastest(wm, &my_cycles)) {
-    const Intercept ic = estimate_intercept(wm, self.pos, g.self_type().real_speed_max(sp));
-    if (auto c = go_to(wm, ic.point, 0.5, 100.0, 8.0)) return c;
-    return face(wm, ball);
-  }
+  if (play_on && in_our_penalty_area(ball, 2.0) && goalie_fastest(wm, &my_cycles))
+    return intercept(wm, my_cycles);
   if (g.our_set_play() && in_our_penalty_area(ball, 0.0)) {  // goal kick or caught ball
-    if (auto c = go_to(wm, ball, 0.7, 100.0, 8.0)) return c;
+    if (auto c = go_to(wm, ball, 0.7, 100.0)) return c;
     return face(wm, Vec2(0, 0));
   }
   // Stand on the line from the goal centre to the ball, further out as the ball comes closer.
@@ -222,7 +277,7 @@ std::optional<rcss::Command> TeamDecision::goalie_play(const world::WorldModel& 
   const double r = std::clamp(2.0 + 0.08 * (60.0 - to_ball.norm()), 1.5, 6.0);
   Vec2 target = kOurGoal + (to_ball.norm() > 0.1 ? Vec2(to_ball.normalized() * r) : Vec2(r, 0));
   target.x() = std::max(target.x(), -51.5);
-  if (auto c = go_to(wm, target, 0.6, stamina_aware_power(wm, 80.0), 15.0)) return c;
+  if (auto c = go_to(wm, target, 0.6, dash_power(wm, 80.0, false))) return c;
   return face(wm, ball);
 }
 
@@ -232,12 +287,7 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
   const bool just_kicked_set_play = g.cycles_sensed() - set_play_kick_cycle_ < kAfterSetPlayKick;
   if (wm.ball_kickable() && !just_kicked_set_play) return on_ball(wm);
   int my_cycles = 0;
-  if (!just_kicked_set_play && i_am_fastest(wm, &my_cycles)) {
-    const Intercept ic =
-        estimate_intercept(wm, wm.self().pos, g.self_type().real_speed_max(g.server()));
-    if (auto c = go_to(wm, ic.point, 0.6, 100.0, 8.0)) return c;
-    return face(wm, wm.ball().pos);
-  }
+  if (!just_kicked_set_play && i_am_fastest(wm, &my_cycles)) return intercept(wm, my_cycles);
   Vec2 target = formation_.position(g.unum(), wm.ball().pos);
   // Stay onside: not beyond the second-last opponent or the ball, whichever is further.
   std::vector<double> opp_x;
@@ -298,6 +348,8 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
     last_mode_ = g.play_mode();
     mode_start_cycle_ = g.cycles_sensed();
   }
+  table_rows_ = intercept_players(wm);
+  table_.update(g.server(), physics::BallState{wm.ball().pos, wm.ball().vel}, table_rows_);
   std::vector<rcss::Command> out;
   const auto body = body_command(wm);
   if (body) out.push_back(*body);

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "physics/intercept.h"
 #include "rcss/commands.h"
 #include "tactics/formation.h"
 #include "world/world_model.h"
@@ -18,6 +19,8 @@ class TeamDecision {
   explicit TeamDecision(Formation formation) : formation_(std::move(formation)) {}
 
   std::vector<rcss::Command> decide(const world::WorldModel& wm);
+  // Notable decisions since the last call (e.g. "intercept time T predicted N"), for the log.
+  std::vector<std::string> take_events() { return std::move(events_); }
 
  private:
   std::optional<rcss::Command> body_command(const world::WorldModel& wm);
@@ -32,11 +35,19 @@ class TeamDecision {
                                             const std::optional<rcss::Command>& body);
   // True when we are the teammate expected to reach the ball first.
   bool i_am_fastest(const world::WorldModel& wm, int* my_cycles) const;
+  // The goalie's version: no teammate reaches the ball sooner.
+  bool goalie_fastest(const world::WorldModel& wm, int* my_cycles) const;
+  // Runs the self-intercept skill; logs the prediction when an intercept starts.
+  std::optional<rcss::Command> intercept(const world::WorldModel& wm, int predicted);
   // The teammate (or we) nearest to the ball, by unum.
   int nearest_teammate_to_ball(const world::WorldModel& wm, bool include_goalie) const;
   bool our_kickoff(const world::WorldModel& wm) const;
 
   Formation formation_;
+  physics::InterceptTable table_;  // refreshed every decision
+  std::vector<physics::InterceptPlayer> table_rows_;
+  std::vector<std::string> events_;
+  long last_intercept_cycle_ = -1000;
   rcss::PlayMode last_mode_;
   long mode_start_cycle_ = 0;
   long set_play_kick_cycle_ = -1000;

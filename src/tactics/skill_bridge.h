@@ -1,0 +1,19 @@
+// Translates the world model into the skills' plain inputs (SkillContext, intercept rows), so
+// skills and physics stay free of any world-model dependency.
+#pragma once
+
+#include <vector>
+
+#include "physics/intercept.h"
+#include "skills/context.h"
+#include "world/world_model.h"
+
+namespace parallax::tactics {
+
+skills::SkillContext make_skill_context(const world::WorldModel& wm);
+
+// Every player the world model knows, for the intercept table; self first.
+std::vector<physics::InterceptPlayer> intercept_players(const world::WorldModel& wm,
+                                                        int max_age = 10);
+
+}  // namespace parallax::tactics
