@@ -80,3 +80,19 @@ if(PARALLAX_BENCH AND benchmark_FOUND)
     target_compile_definitions(parallax_bench PRIVATE PARALLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()
+
+# libFuzzer target for the message parser (clang only): configure a separate build directory with
+# -DCMAKE_CXX_COMPILER=clang++ -DPARALLAX_FUZZ=ON and build parallax_parser_fuzz (scripts/fuzz.sh).
+option(PARALLAX_FUZZ "Build the libFuzzer target for the message parser (needs clang)" OFF)
+if(PARALLAX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PARALLAX_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  file(GLOB PARALLAX_FUZZ_RCSS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/rcss/*.cpp)
+  add_executable(parallax_parser_fuzz ${CMAKE_SOURCE_DIR}/fuzz/parser_fuzz.cpp ${PARALLAX_FUZZ_RCSS_SOURCES})
+  target_include_directories(parallax_parser_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(parallax_parser_fuzz PRIVATE Eigen3::Eigen)
+  target_compile_options(parallax_parser_fuzz PRIVATE -fsanitize=fuzzer,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(parallax_parser_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()

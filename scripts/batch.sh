@@ -71,7 +71,7 @@ for r in rows:
           f"{r['result']:>3} {r['complete']:>8} {r['players_with_stats']:>7} "
           f"{r['body_share_min']:>8} {r['playon_missed_max']:>10} {r['unparsed']:>8} "
           f"{r['rss_cycle100_max_kb']:>9} {r['rss_exit_max_kb']:>9} {r['wall_s']:>6}  {r['status']}")
-played = [r for r in rows if r["result"] in ("W", "D", "L")]
+played = [r for r in rows if r["result"] in ("W", "D", "L") and r["complete"] == "yes"]
 w = sum(r["result"] == "W" for r in played)
 d = sum(r["result"] == "D" for r in played)
 l = sum(r["result"] == "L" for r in played)
@@ -81,7 +81,7 @@ gd = [int(r["our_goals"]) - int(r["their_goals"]) for r in played]
 n = len(gd)
 opp = played[0]["opponent"] if played else "?"
 print()
-print(f"matches {len(rows)}, with a result {n}: W {w}  D {d}  L {l}   goals {gf}:{ga} "
+print(f"matches {len(rows)}, complete {n}: W {w}  D {d}  L {l}   goals {gf}:{ga} "
       f"against {opp}")
 if n >= 2:
     mean = sum(gd) / n

@@ -3,7 +3,8 @@
 # (rcssserver is not packaged in Debian; matches against it need a server built by hand.)
 set -euo pipefail
 packages=(g++ cmake make libboost-dev libboost-program-options-dev libboost-system-dev
-  libeigen3-dev libgtest-dev libbenchmark-dev zlib1g-dev python3 parallel procps)
+  libeigen3-dev libgtest-dev libbenchmark-dev zlib1g-dev python3 parallel procps
+  clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
