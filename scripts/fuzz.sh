@@ -33,7 +33,9 @@ extra=()
   -print_final_stats=1 "${extra[@]}" "$corpus" "$seed" >"$log" 2>&1
 rc=$?
 set -e
-execs="$(grep -h 'stat::number_of_executed_units' "$log" fuzz-*.log 2>/dev/null | awk '{s += $2} END {print s + 0}')"
+logs=("$log")
+[ "$jobs" -gt 1 ] && logs+=(fuzz-*.log)
+execs="$( (grep -h 'stat::number_of_executed_units' "${logs[@]}" 2>/dev/null || true) | awk '{s += $2} END {print s + 0}')"
 echo "fuzz: exit $rc, $execs executions in ${seconds} s, corpus $(find "$corpus" -type f | wc -l) inputs"
 if [ "$rc" -ne 0 ]; then
   tail -n 60 "$log" >&2
