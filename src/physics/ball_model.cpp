@@ -9,14 +9,7 @@ namespace parallax::physics {
 using geom::kPi;
 
 Vec2 ball_velocity_before_noise(const ServerParams& sp, const Vec2& vel, const Vec2& accel) {
-  if (accel.x() == 0.0 && accel.y() == 0.0) return vel;
-  Vec2 a = accel;
-  const double an = a.norm();
-  if (an > sp.ball_accel_max) a *= sp.ball_accel_max / an;
-  Vec2 v = vel + a;
-  const double vn = v.norm();
-  if (vn > sp.ball_speed_max) v *= sp.ball_speed_max / vn;
-  return v;
+  return accelerate(vel, accel, sp.ball_accel_max, sp.ball_speed_max);
 }
 
 BallState step_ball(const ServerParams& sp, BallState b, const Vec2& accel) {

@@ -118,14 +118,7 @@ void update_stamina(const ServerParams& sp, const PlayerType& type, PlayerState&
 
 Vec2 velocity_before_noise(const ServerParams& sp, const PlayerType& type, const Vec2& vel,
                            const Vec2& accel) {
-  if (accel.x() == 0.0 && accel.y() == 0.0) return vel;
-  Vec2 a = accel;
-  const double an = a.norm();
-  if (an > sp.player_accel_max) a *= sp.player_accel_max / an;
-  Vec2 v = vel + a;
-  const double vn = v.norm();
-  if (vn > type.player_speed_max) v *= type.player_speed_max / vn;
-  return v;
+  return accelerate(vel, accel, sp.player_accel_max, type.player_speed_max);
 }
 
 void move_player(const ServerParams& sp, const PlayerType& type, PlayerState& s, const Vec2& accel) {

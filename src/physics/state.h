@@ -24,4 +24,16 @@ struct PlayerState {
   double capacity = 130600.0;
 };
 
+// The server's _inc: the acceleration capped at accel_max is added, then the speed capped.
+inline Vec2 accelerate(const Vec2& vel, const Vec2& accel, double accel_max, double speed_max) {
+  if (accel.x() == 0.0 && accel.y() == 0.0) return vel;
+  Vec2 a = accel;
+  const double an = a.norm();
+  if (an > accel_max) a *= accel_max / an;
+  Vec2 v = vel + a;
+  const double vn = v.norm();
+  if (vn > speed_max) v *= speed_max / vn;
+  return v;
+}
+
 }  // namespace parallax::physics

@@ -128,6 +128,19 @@ int sub_int(const SExp& list, std::string_view name) {
   return integer(at(*s, 1, "value"), s->items[0].text.c_str());
 }
 
+// The command counters of sense_body, each `(name N)`.
+int SenseBodyMsg::*sense_body_counter(std::string_view name) {
+  static const std::pair<std::string_view, int SenseBodyMsg::*> counters[] = {
+      {"kick", &SenseBodyMsg::kick_count},       {"dash", &SenseBodyMsg::dash_count},
+      {"turn", &SenseBodyMsg::turn_count},       {"say", &SenseBodyMsg::say_count},
+      {"turn_neck", &SenseBodyMsg::turn_neck_count}, {"catch", &SenseBodyMsg::catch_count},
+      {"move", &SenseBodyMsg::move_count},       {"change_view", &SenseBodyMsg::change_view_count},
+      {"change_focus", &SenseBodyMsg::change_focus_count}};
+  for (const auto& [n, member] : counters)
+    if (n == name) return member;
+  return nullptr;
+}
+
 Message parse_sense_body(const SExp& msg) {
   SenseBodyMsg m;
   m.time = integer(at(msg, 1, "time"), "time");
@@ -147,24 +160,8 @@ Message parse_sense_body(const SExp& msg) {
       m.speed_dir = num(at(f, 2, "speed dir"), "speed dir");
     } else if (h == "head_angle") {
       m.head_angle = num(at(f, 1, "head angle"), "head angle");
-    } else if (h == "kick") {
-      m.kick_count = integer(at(f, 1, "count"), "kick");
-    } else if (h == "dash") {
-      m.dash_count = integer(at(f, 1, "count"), "dash");
-    } else if (h == "turn") {
-      m.turn_count = integer(at(f, 1, "count"), "turn");
-    } else if (h == "say") {
-      m.say_count = integer(at(f, 1, "count"), "say");
-    } else if (h == "turn_neck") {
-      m.turn_neck_count = integer(at(f, 1, "count"), "turn_neck");
-    } else if (h == "catch") {
-      m.catch_count = integer(at(f, 1, "count"), "catch");
-    } else if (h == "move") {
-      m.move_count = integer(at(f, 1, "count"), "move");
-    } else if (h == "change_view") {
-      m.change_view_count = integer(at(f, 1, "count"), "change_view");
-    } else if (h == "change_focus") {
-      m.change_focus_count = integer(at(f, 1, "count"), "change_focus");
+    } else if (int SenseBodyMsg::*counter = sense_body_counter(h)) {
+      m.*counter = integer(at(f, 1, "count"), f.items[0].text.c_str());
     } else if (h == "arm") {
       m.arm.movable = sub_int(f, "movable");
       m.arm.expires = sub_int(f, "expires");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/ball_model.h"
 #include "physics/intercept.h"
 #include "skills/intercept.h"
 #include "skills/kick.h"
@@ -82,8 +83,7 @@ int TeamDecision::nearest_teammate_to_ball(const world::WorldModel& wm, bool inc
   return best;
 }
 
-bool TeamDecision::i_am_fastest(const world::WorldModel& wm, int* my_cycles) const {
-  (void)wm;
+bool TeamDecision::i_am_fastest(int* my_cycles) const {
   const int self = table_.self_index();
   if (self < 0) return false;
   const int mine = table_.results()[static_cast<std::size_t>(self)].cycles;
@@ -101,7 +101,7 @@ bool TeamDecision::i_am_fastest(const world::WorldModel& wm, int* my_cycles) con
   return true;
 }
 
-bool TeamDecision::goalie_fastest(const world::WorldModel& wm, int* my_cycles) const {
+bool TeamDecision::goalie_fastest(int* my_cycles) const {
   const int self = table_.self_index();
   if (self < 0) return false;
   const int mine = table_.results()[static_cast<std::size_t>(self)].cycles;
@@ -112,6 +112,43 @@ bool TeamDecision::goalie_fastest(const world::WorldModel& wm, int* my_cycles) c
     if (table_rows_[i].teammate && !table_rows_[i].self && theirs >= 0 && theirs < mine) return false;
   }
   return true;
+}
+
+bool TeamDecision::second_fastest() const {
+  const int self = table_.self_index();
+  if (self < 0) return false;
+  const int mine = table_.results()[static_cast<std::size_t>(self)].cycles;
+  if (mine < 0 || mine > 15) return false;
+  int faster = 0;
+  for (std::size_t i = 0; i < table_rows_.size(); ++i) {
+    const int theirs = table_.results()[i].cycles;
+    if (!table_rows_[i].teammate || table_rows_[i].self || table_rows_[i].unum == 1 || theirs < 0)
+      continue;
+    if (theirs < mine || (theirs == mine && table_rows_[i].unum < table_rows_[0].unum)) ++faster;
+  }
+  return faster == 1;
+}
+
+std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) const {
+  const auto& g = wm.game();
+  const auto& sp = g.server();
+  if (wm.ball().age > 1) return std::nullopt;
+  // Only when an opponent contests the ball: otherwise kicking (after an intercept) keeps it.
+  double opp_dist = 1e9;
+  for (const auto& o : wm.opponents())
+    if (o.age <= 2) opp_dist = std::min(opp_dist, geom::dist(o.pos, wm.ball().pos));
+  const double their_reach = sp.player_size + sp.ball_size + 0.8 + 0.3;
+  if (opp_dist > their_reach) return std::nullopt;
+  physics::PlayerState me;
+  me.pos = wm.self().pos;
+  me.vel = wm.self().vel;
+  me.body = wm.self().body;
+  const double fail = physics::tackle_fail_probability(sp, me, wm.ball().pos, false);
+  if (fail > 0.25) return std::nullopt;
+  // Towards their goal when the tackle angle allows, else sideways away from our goal.
+  const double goal_dir = geom::dir_deg(Vec2(52.5, 0.0) - wm.ball().pos);
+  const double angle = std::clamp(geom::angle_diff_deg(goal_dir, me.body), -90.0, 90.0);
+  return rcss::cmd::tackle(angle, false);
 }
 
 std::optional<rcss::Command> TeamDecision::intercept(const world::WorldModel& wm, int predicted) {
@@ -178,6 +215,11 @@ std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm) 
   double nearest_opp = 1e9;
   for (const auto& o : wm.opponents())
     if (o.age < 5) nearest_opp = std::min(nearest_opp, geom::dist(o.pos, ball));
+  // Under pressure deep in our half: clear long and wide, away from our goal.
+  if (ball.x() < -25.0 && nearest_opp < 4.0 && !(best && best->x() > ball.x() + 10.0)) {
+    const Vec2 wing(std::min(ball.x() + 35.0, 10.0), ball.y() >= 0 ? 30.0 : -30.0);
+    return kick_to(wm, wing, 3.0);
+  }
   if (best && (nearest_opp < 6.0 || best->x() > self.pos.x() + 5.0)) {
     const double d = geom::dist(*best, ball);
     const double decay = wm.game().server().ball_decay;
@@ -266,7 +308,11 @@ std::optional<rcss::Command> TeamDecision::goalie_play(const world::WorldModel& 
     return kick_to(wm, target, 3.0);
   }
   int my_cycles = 0;
-  if (play_on && in_our_penalty_area(ball, 2.0) && goalie_fastest(wm, &my_cycles))
+  // Leave the goal only for a ball we reach before every opponent: a goalie dribbled round
+  // outside his goal concedes more than one who waits on the line.
+  const int opp_cycles = table_.opponent_cycles();
+  if (play_on && in_our_penalty_area(ball, 2.0) && goalie_fastest(&my_cycles) &&
+      (opp_cycles < 0 || my_cycles < opp_cycles))
     return intercept(wm, my_cycles);
   if (g.our_set_play() && in_our_penalty_area(ball, 0.0)) {  // goal kick or caught ball
     if (auto c = go_to(wm, ball, 0.7, 100.0)) return c;
@@ -274,7 +320,9 @@ std::optional<rcss::Command> TeamDecision::goalie_play(const world::WorldModel& 
   }
   // Stand on the line from the goal centre to the ball, further out as the ball comes closer.
   const Vec2 to_ball = ball - kOurGoal;
-  const double r = std::clamp(2.0 + 0.08 * (60.0 - to_ball.norm()), 1.5, 6.0);
+  // Close to the line for near balls (a shot cannot be lobbed or dribbled round him), a little
+  // further out for far ones.
+  const double r = std::clamp(0.12 * to_ball.norm(), 1.0, 4.0);
   Vec2 target = kOurGoal + (to_ball.norm() > 0.1 ? Vec2(to_ball.normalized() * r) : Vec2(r, 0));
   target.x() = std::max(target.x(), -51.5);
   if (auto c = go_to(wm, target, 0.6, dash_power(wm, 80.0, false))) return c;
@@ -286,9 +334,29 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
   if (g.goalie()) return goalie_play(wm);
   const bool just_kicked_set_play = g.cycles_sensed() - set_play_kick_cycle_ < kAfterSetPlayKick;
   if (wm.ball_kickable() && !just_kicked_set_play) return on_ball(wm);
+  if (!just_kicked_set_play) {
+    if (auto t = tackle(wm)) return t;
+  }
   int my_cycles = 0;
-  if (!just_kicked_set_play && i_am_fastest(wm, &my_cycles)) return intercept(wm, my_cycles);
+  if (!just_kicked_set_play && i_am_fastest(&my_cycles)) return intercept(wm, my_cycles);
   Vec2 target = formation_.position(g.unum(), wm.ball().pos);
+  // When they will have the ball first, the second-fastest of us presses the ball too, and the
+  // defenders step between the ball and our goal.
+  const int opp = table_.opponent_cycles();
+  if (opp >= 0 && (table_.teammate_cycles() < 0 || opp < table_.teammate_cycles())) {
+    if (second_fastest()) return intercept(wm, my_cycles);
+    const auto role = formation_.slot(g.unum()).role;
+    if (role == Role::kDefender || role == Role::kMidfielder) {
+      const Vec2 ball = wm.ball().pos;
+      const Vec2 goal(-52.5, 0.0);
+      // Blend the home spot towards the ball-goal line, more the closer the ball is to our goal.
+      const double w = std::clamp((20.0 - ball.x()) / 50.0, 0.0, 0.6);
+      const Vec2 on_line = goal + (ball - goal) * std::clamp((target.x() - goal.x()) /
+                                                                 std::max(1.0, ball.x() - goal.x()),
+                                                             0.2, 0.95);
+      target = (1.0 - w) * target + w * on_line;
+    }
+  }
   // Stay onside: not beyond the second-last opponent or the ball, whichever is further.
   std::vector<double> opp_x;
   for (const auto& o : wm.opponents())

@@ -34,9 +34,13 @@ class TeamDecision {
   std::optional<rcss::Command> neck_command(const world::WorldModel& wm,
                                             const std::optional<rcss::Command>& body);
   // True when we are the teammate expected to reach the ball first.
-  bool i_am_fastest(const world::WorldModel& wm, int* my_cycles) const;
+  bool i_am_fastest(int* my_cycles) const;
   // The goalie's version: no teammate reaches the ball sooner.
-  bool goalie_fastest(const world::WorldModel& wm, int* my_cycles) const;
+  bool goalie_fastest(int* my_cycles) const;
+  // Second of ours to the ball (the goalie aside): presses when they get there first.
+  bool second_fastest() const;
+  // A tackle when an opponent contests a ball we can win with high probability.
+  std::optional<rcss::Command> tackle(const world::WorldModel& wm) const;
   // Runs the self-intercept skill; logs the prediction when an intercept starts.
   std::optional<rcss::Command> intercept(const world::WorldModel& wm, int predicted);
   // The teammate (or we) nearest to the ball, by unum.
