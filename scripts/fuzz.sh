@@ -4,6 +4,7 @@
 # Usage: scripts/fuzz.sh [SECONDS]   (default 60; the CI runs it briefly, see scripts/test.sh)
 # Environment: PARALLAX_FUZZ_BUILD_DIR (default build-fuzz), PARALLAX_FUZZ_JOBS (parallel fuzzing
 # processes, default 1). A crash leaves its input in the build directory (crash-*) and fails.
+# fuzz/regressions/ holds inputs that once failed; they are run first, every time.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
@@ -30,7 +31,7 @@ set +e
 extra=()
 [ "$jobs" -gt 1 ] && extra=(-jobs="$jobs" -workers="$jobs")
 ./parallax_parser_fuzz -max_total_time="$seconds" -max_len=16384 -timeout=5 -rss_limit_mb=2048 \
-  -print_final_stats=1 "${extra[@]}" "$corpus" "$seed" >"$log" 2>&1
+  -print_final_stats=1 "${extra[@]}" "$corpus" "$seed" "$root/fuzz/regressions" >"$log" 2>&1
 rc=$?
 set -e
 logs=("$log")
