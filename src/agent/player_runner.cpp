@@ -69,6 +69,8 @@ class PlayerRunner {
       session_.mark_connected();
     }
     agent_.on_message(msg);
+    if (std::holds_alternative<rcss::ReconnectMsg>(msg))
+      agent_.world().game().set_unum(opts_.reconnect_unum);
     if (std::holds_alternative<rcss::InitMsg>(msg) || std::holds_alternative<rcss::ReconnectMsg>(msg)) {
       recorder_.open(std::to_string(agent_.world().game().unum()));
       if (opts_.verbose) std::cerr << who() << ": connected\n";

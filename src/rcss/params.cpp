@@ -1,6 +1,7 @@
 #include "rcss/params.h"
 
 #include <algorithm>
+#include <cmath>
 #include <variant>
 
 #include "rcss/sexp.h"
@@ -130,7 +131,9 @@ std::vector<std::string> read_into(const SExp& msg, const FieldTable<T>& table, 
     const auto it = table.find(name);
     if (it == table.end()) continue;
     const auto num = value.number();
-    if (!num) {
+    const bool is_int = std::holds_alternative<int T::*>(it->second);
+    // An int parameter outside int's range is hostile input, not a value to cast (UB).
+    if (!num || (is_int && !(std::fabs(*num) < 2.0e9))) {
       bad.push_back(name);
       continue;
     }

@@ -23,6 +23,8 @@ class GameState {
   int unum() const { return unum_; }
   bool goalie() const { return goalie_; }
   void set_goalie(bool g) { goalie_ = g; }
+  // The (reconnect SIDE MODE) reply carries no number: the reconnecting player knows it.
+  void set_unum(int unum) { unum_ = unum; }
   bool connected() const { return unum_ > 0 || coach_; }
 
   const rcss::PlayMode& play_mode() const { return play_mode_; }

@@ -40,6 +40,14 @@ TEST(Parser, ServerParamKeepsTypedAndRawValues) {
   EXPECT_EQ(m.params.raw.at("some_future_param"), "3");
 }
 
+TEST(Parser, OutOfRangeIntegerParameterIsAWarningNotUndefinedBehaviour) {
+  // Found by the fuzzer: a huge value for an int parameter must not be cast.
+  const ParseResult r = parse_message("(player_param (player_types 1e30))");
+  EXPECT_FALSE(r.message.has_value());
+  EXPECT_NE(r.warning.find("player_types"), std::string::npos);
+  EXPECT_TRUE(parse_message("(player_param (player_types 18))").ok());
+}
+
 TEST(Parser, PlayerTypeV19Fields) {
   auto m = parse_as<PlayerTypeMsg>(
       "(player_type (id 3)(player_speed_max 1.05)(stamina_inc_max 43.2)(player_decay 0.35)"
