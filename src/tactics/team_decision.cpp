@@ -83,50 +83,29 @@ int TeamDecision::nearest_teammate_to_ball(const world::WorldModel& wm, bool inc
   return best;
 }
 
-bool TeamDecision::i_am_fastest(int* my_cycles) const {
+int TeamDecision::teammates_ahead(int* my_cycles) const {
   const int self = table_.self_index();
-  if (self < 0) return false;
+  if (self < 0) return -1;
   const int mine = table_.results()[static_cast<std::size_t>(self)].cycles;
   if (my_cycles) *my_cycles = mine;
-  if (mine < 0) return false;
-  const auto& rows = table_rows_;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (!rows[i].teammate || rows[i].self || rows[i].unum == 1) continue;  // the goalie stays home
+  if (mine < 0) return -1;
+  int ahead = 0;
+  for (std::size_t i = 0; i < table_rows_.size(); ++i) {
+    const auto& row = table_rows_[i];
+    if (!row.teammate || row.self || row.unum == 1) continue;  // the goalie stays home
     const int theirs = table_.results()[i].cycles;
     if (theirs < 0) continue;
     // Ties go to the lower number so exactly one player goes.
-    if (theirs < mine || (theirs == mine && rows[i].unum != 0 && rows[i].unum < rows[0].unum))
-      return false;
+    if (theirs < mine || (theirs == mine && row.unum != 0 && row.unum < table_rows_[0].unum)) ++ahead;
   }
-  return true;
+  return ahead;
 }
 
-bool TeamDecision::goalie_fastest(int* my_cycles) const {
-  const int self = table_.self_index();
-  if (self < 0) return false;
-  const int mine = table_.results()[static_cast<std::size_t>(self)].cycles;
-  if (my_cycles) *my_cycles = mine;
-  if (mine < 0) return false;
-  for (std::size_t i = 0; i < table_rows_.size(); ++i) {
-    const int theirs = table_.results()[i].cycles;
-    if (table_rows_[i].teammate && !table_rows_[i].self && theirs >= 0 && theirs < mine) return false;
-  }
-  return true;
-}
+bool TeamDecision::i_am_fastest(int* my_cycles) const { return teammates_ahead(my_cycles) == 0; }
 
 bool TeamDecision::second_fastest() const {
-  const int self = table_.self_index();
-  if (self < 0) return false;
-  const int mine = table_.results()[static_cast<std::size_t>(self)].cycles;
-  if (mine < 0 || mine > 15) return false;
-  int faster = 0;
-  for (std::size_t i = 0; i < table_rows_.size(); ++i) {
-    const int theirs = table_.results()[i].cycles;
-    if (!table_rows_[i].teammate || table_rows_[i].self || table_rows_[i].unum == 1 || theirs < 0)
-      continue;
-    if (theirs < mine || (theirs == mine && table_rows_[i].unum < table_rows_[0].unum)) ++faster;
-  }
-  return faster == 1;
+  int mine = 0;
+  return teammates_ahead(&mine) == 1 && mine <= 15;
 }
 
 std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) const {
@@ -311,7 +290,7 @@ std::optional<rcss::Command> TeamDecision::goalie_play(const world::WorldModel& 
   // Leave the goal only for a ball we reach before every opponent: a goalie dribbled round
   // outside his goal concedes more than one who waits on the line.
   const int opp_cycles = table_.opponent_cycles();
-  if (play_on && in_our_penalty_area(ball, 2.0) && goalie_fastest(&my_cycles) &&
+  if (play_on && in_our_penalty_area(ball, 2.0) && i_am_fastest(&my_cycles) &&
       (opp_cycles < 0 || my_cycles < opp_cycles))
     return intercept(wm, my_cycles);
   if (g.our_set_play() && in_our_penalty_area(ball, 0.0)) {  // goal kick or caught ball

@@ -35,8 +35,8 @@ class TeamDecision {
                                             const std::optional<rcss::Command>& body);
   // True when we are the teammate expected to reach the ball first.
   bool i_am_fastest(int* my_cycles) const;
-  // The goalie's version: no teammate reaches the ball sooner.
-  bool goalie_fastest(int* my_cycles) const;
+  // How many teammates (the goalie aside) reach the ball before us; -1 when we cannot.
+  int teammates_ahead(int* my_cycles) const;
   // Second of ours to the ball (the goalie aside): presses when they get there first.
   bool second_fastest() const;
   // A tackle when an opponent contests a ball we can win with high probability.
