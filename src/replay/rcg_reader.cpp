@@ -41,25 +41,29 @@ class Cursor {
     while (i_ < s_.size() && s_[i_] != ' ' && s_[i_] != '(' && s_[i_] != ')') ++i_;
     return s_.substr(b, i_ - b);
   }
-  bool number(double& out) {
+  // The next atom, NUL-terminated in `buf` for strtod/strtol; its length, or 0 when unusable.
+  std::size_t atom_cstr(char (&buf)[64]) {
     const std::string_view a = atom();
-    if (a.empty() || a.size() > 63) return false;
-    char buf[64];
+    if (a.empty() || a.size() > 63) return 0;
     std::memcpy(buf, a.data(), a.size());
     buf[a.size()] = '\0';
+    return a.size();
+  }
+  bool number(double& out) {
+    char buf[64];
+    const std::size_t n = atom_cstr(buf);
     char* end = nullptr;
+    if (n == 0) return false;
     out = std::strtod(buf, &end);
-    return end == buf + a.size();
+    return end == buf + n;
   }
   bool integer(long& out, int base = 10) {
-    const std::string_view a = atom();
-    if (a.empty() || a.size() > 63) return false;
     char buf[64];
-    std::memcpy(buf, a.data(), a.size());
-    buf[a.size()] = '\0';
+    const std::size_t n = atom_cstr(buf);
     char* end = nullptr;
+    if (n == 0) return false;
     out = std::strtol(buf, &end, base);
-    return end == buf + a.size();
+    return end == buf + n;
   }
   // Skips the rest of the current list (the opening parenthesis already eaten).
   bool skip_list() {
