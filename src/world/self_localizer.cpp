@@ -125,12 +125,13 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
   }
   if (!head.known()) return std::nullopt;
 
-  // 2. B0: the flags' intersection at the line's head, averaged.
+  // 2. B0: the positions consistent with every flag's band, averaged. The head from the line is
+  // itself only known to +-0.5 degrees, so each flag's direction band is widened by that much.
   if (estimator_ == Estimator::kBaseline) {
     SelfFix fix;
     fix.head = head.centre;
     fix.head_half = head.half;
-    fix.region = flag_region(see, flip, head.centre);
+    fix.region = flag_region(see, flip, head.centre, 0.5 + head.half);
     if (fix.region.area() > 0) {
       fix.pos = fix.region.centroid();
     } else if (auto p = mean_position(see, flip, head.centre)) {

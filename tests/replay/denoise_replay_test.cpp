@@ -40,8 +40,11 @@ TEST(DenoiseReplay, Match01SubsetMargins) {
   opt.max_players_per_side = 3;
   const ReplayReport r = replay_match(dir.string(), opt);
   EXPECT_EQ(r.observers, 6);
-  // Self: well under 6 cm, and far below B0's flag-only average.
+  // Self: well under 6 cm and below B0, whose flag-only fix (the average of the positions every
+  // flag allows) must itself stay a fair baseline, near librcsc's 4-5 cm, not a strawman.
   EXPECT_LT(mean_of(r, "denoiser", 0), 0.06);
+  EXPECT_LT(mean_of(r, "denoiser", 0), 0.7 * mean_of(r, "baseline", 0));
+  EXPECT_LT(mean_of(r, "baseline", 0), 0.08);
   // Ball, teammates, opponents when seen: clearly below B0.
   EXPECT_LT(mean_of(r, "denoiser", 1), 0.85 * mean_of(r, "baseline", 1));
   EXPECT_LT(mean_of(r, "denoiser", 2), mean_of(r, "baseline", 2) - 0.07);
