@@ -75,10 +75,16 @@ class BaselineFilter final : public TrackFilter {
 };
 
 // ------------------------------------------------------------------------ denoiser
-// Motion prior (match-01 truth): a player's displacement is 0.942 of the last one, plus noise
-// 0.147 m along and 0.078 m across the motion. Ball: server decay plus its movement noise.
+// Motion prior: a player's displacement is 0.942 of the last one (fitted on match-01's truth)
+// plus noise 0.20 m along and 0.10 m across the motion (the truth's 0.147/0.078, widened for
+// what our own estimate of the last displacement gets wrong; tuned on replays). With the body
+// direction seen in the last three cycles the player is mostly dashing along it: 0.65 of the
+// last displacement plus 0.17 m along the body (the truth's least squares gives 0.825/0.074 over
+// all players, standing ones included; replays of seen players prefer the stronger push).
+// Ball: server decay plus its movement noise.
 struct Prior {
-  double keep = 0.942, along = 0.147, across = 0.078, still = 0.11;
+  double keep = 0.942, along = 0.20, across = 0.10, still = 0.11;
+  double keep_body = 0.65, body_push = 0.17;
   double ball_kick_sigma = 0.35;  // m/cycle per axis when a player may touch the ball
 };
 
@@ -115,9 +121,12 @@ class DenoiserFilter final : public TrackFilter {
       Q.block<2, 2>(2, 2) = m.decay * m.decay * E;
       drift_ += d;
     } else {
-      // p' = p + keep d + w, d' = keep d + w (d is the last displacement).
-      F.block<2, 2>(0, 2) = Matrix2d::Identity() * prior_.keep;
-      F.block<2, 2>(2, 2) = Matrix2d::Identity() * prior_.keep;
+      // p' = p + keep d + w, d' = keep d + w (d is the last displacement). With the body seen
+      // lately, players mostly dash along it: p' = p + keep_body d + push u_body + w.
+      const bool body = m.body && prior_.body_push > 0;
+      const double keep = body ? prior_.keep_body : prior_.keep;
+      F.block<2, 2>(0, 2) = Matrix2d::Identity() * keep;
+      F.block<2, 2>(2, 2) = Matrix2d::Identity() * keep;
       const Matrix2d W = d.norm() > 0.1 ? axis_cov(d, prior_.along, prior_.across)
                                         : Matrix2d::Identity() * prior_.still * prior_.still;
       Q << W, W, W, W;
@@ -125,6 +134,11 @@ class DenoiserFilter final : public TrackFilter {
       drift_gain_ *= m.decay;
     }
     x_ = F * x_;
+    if (!ball_ && m.body && prior_.body_push > 0) {
+      const Vec2 push = geom::polar(prior_.body_push, *m.body);
+      x_.head<2>() += push;
+      x_.tail<2>() += push;
+    }
     P_ = F * P_ * F.transpose() + Q;
     guard();
   }
@@ -219,7 +233,7 @@ class DenoiserFilter final : public TrackFilter {
     if (vel_err > m.reach->unknown(k_)) {
       return region_.minkowski(ConvexPolygon::circle(Vec2(0, 0), m.reach->unknown(k_) + 0.05, 16));
     }
-    const ConvexPolygon dash = m.body ? m.reach->shape_with_body(k_, *m.body) : m.reach->shape(k_);
+    const ConvexPolygon dash = m.body && m.body_age <= 1 ? m.reach->shape_with_body(k_, *m.body) : m.reach->shape(k_);
     return region_.translated(drift_)
         .minkowski(dash)
         .minkowski(ConvexPolygon::circle(Vec2(0, 0), vel_err + 0.05, 8));

@@ -33,7 +33,8 @@ struct Motion {
   double decay = 0.4;          // ball_decay or player_decay
   double rand = 0.1;           // ball_rand or player_rand
   const ReachTable* reach = nullptr;  // players: reach of their type
-  std::optional<double> body;  // players: global body direction when known
+  std::optional<double> body;  // players: global body direction when seen lately
+  int body_age = 0;            // cycles since that body direction was seen
   bool kickable = false;       // ball: some player may touch it this cycle
   bool frozen = false;         // nothing moves (before kick-off)
 };

@@ -220,7 +220,10 @@ Motion WorldModel::player_motion(const Track& t) const {
   m.reach = r;
   m.decay = game_.player_type(type_id < 0 ? 0 : type_id).player_decay;
   m.rand = game_.server().player_rand;
-  if (t.state.body && t.state.body_age <= 1) m.body = t.state.body;
+  if (t.state.body && t.state.body_age <= 3) {
+    m.body = t.state.body;
+    m.body_age = t.state.body_age;
+  }
   m.frozen = frozen();
   return m;
 }
