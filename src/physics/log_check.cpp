@@ -25,6 +25,20 @@ namespace bit = replay::state_bit;
 constexpr double kLenSlack = 3.0 * 0.5e-4 * 1.4143 + 1e-6;
 constexpr double kAngSlack = 2.0 * 0.5e-3 + 1e-6;
 
+// The state a game-log player carries, as the physics model's player state.
+PlayerState state_of(const RcgPlayer& p) {
+  PlayerState s;
+  s.pos = p.pos;
+  s.vel = p.vel;
+  s.body = p.body;
+  s.neck = p.neck;
+  s.stamina = p.stamina;
+  s.effort = p.effort;
+  s.recovery = p.recovery;
+  s.capacity = p.capacity;
+  return s;
+}
+
 // One player's body command and neck command for one cycle, as the server would apply them.
 struct CycleCommands {
   const rcss::SExp* main = nullptr;  // first dash/turn/kick/tackle/catch (move only if legal)
@@ -150,15 +164,7 @@ void Checker::check_player(const RcgShow& a, const RcgShow& b, int i, const Cycl
   if (dashed != (name == "dash") || turned != (name == "turn"))
     return exclude("player counters disagree with rcl (late or blocked command)");
 
-  PlayerState s;
-  s.pos = pa.pos;
-  s.vel = pa.vel;
-  s.body = pa.body;
-  s.neck = pa.neck;
-  s.stamina = pa.stamina;
-  s.effort = pa.effort;
-  s.recovery = pa.recovery;
-  s.capacity = pa.capacity;
+  PlayerState s = state_of(pa);
 
   Vec2 accel = Vec2::Zero();
   double body_pred = pa.body, body_noise = 0.0;
@@ -221,13 +227,7 @@ void Checker::check_stamina(const RcgShow& a, const RcgShow& b, int i, const Cyc
   const RcgPlayer& pb = b.players[i];
   const rcss::PlayerType& type = rcg.type_of(pa);
   if (pa.type != pb.type) return exclude("stamina: player type changed (substitution resets it)");
-  PlayerState s;
-  s.body = pa.body;
-  s.vel = pa.vel;
-  s.stamina = pa.stamina;
-  s.effort = pa.effort;
-  s.recovery = pa.recovery;
-  s.capacity = pa.capacity;
+  PlayerState s = state_of(pa);
   const bool dashed = pb.counters[replay::kCountDash] > pa.counters[replay::kCountDash];
   if (dashed) {
     if (!cc.main || cc.main->head() != "dash") return exclude("stamina: dash not in rcl");
