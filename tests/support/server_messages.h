@@ -1,0 +1,71 @@
+// Hand-made server messages for tests: a see of the flags (and a ball) from a known pose, printed
+// as the server would, and a plain sense_body.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "geom/angle.h"
+#include "geom/vec2.h"
+#include "rcss/landmarks.h"
+#include "rcss/parser.h"
+#include "world/vision_band.h"
+
+namespace parallax::test {
+
+inline rcss::Message parse(const std::string& s) {
+  auto r = rcss::parse_message(s);
+  EXPECT_TRUE(r.message.has_value()) << s << ": " << r.warning;
+  return *r.message;
+}
+
+// A see from (x, y) facing `head` degrees (server frame, left side), printed as the server would
+// (no focus), for the flags and one ball at `ball`.
+inline std::string make_see(int t, const geom::Vec2& me, double head, const geom::Vec2& ball) {
+  std::string s = "(see " + std::to_string(t);
+  auto rel = [&](const geom::Vec2& p, double q, double& d, double& dir) {
+    const geom::Vec2 r = p - me;
+    const double td = r.norm();
+    d = world::printed_distance(td, td, q);
+    dir = std::rint(geom::normalize_deg(geom::dir_deg(r) - head));
+  };
+  for (int i = 0; i < rcss::landmark_count(); ++i) {
+    const auto& lm = rcss::landmark(i);
+    double d, dir;
+    rel(lm.pos, 0.01, d, dir);
+    if (std::fabs(dir) > 30) continue;
+    char buf[128];
+    std::snprintf(buf, sizeof buf, " ((%s) %.1f %.0f)", lm.name.c_str(), d, dir);
+    s += buf;
+  }
+  double d, dir;
+  rel(ball, 0.1, d, dir);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, " ((b) %.1f %.0f)", d, dir);
+  s += buf;
+  // The right goal line straight ahead (facing +x from inside the pitch).
+  const double to_line = (52.5 - me.x()) / std::cos(head * geom::kDeg2Rad);
+  const double dist_line = world::printed_distance(to_line, to_line, 0.01);
+  const double ldir = std::rint(head > 0 ? -90 + head : 90 + head);
+  std::snprintf(buf, sizeof buf, " ((l r) %.1f %.0f))", dist_line, -ldir);
+  s += buf;
+  return s;
+}
+
+inline constexpr const char* kSb =
+    "(sense_body %d (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) "
+    "(kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0) "
+    "(change_focus 0) (arm (movable 0) (expires 0) (target 0 0) (count 0)) (focus (target none) "
+    "(count 0)) (tackle (expires 0) (count 0)) (collision none) (foul (charged 0) (card none)) "
+    "(focus_point 0 0))";
+
+inline std::string sb(int t) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf, kSb, t);
+  return buf;
+}
+
+}  // namespace parallax::test
