@@ -54,6 +54,9 @@ constexpr int kSetPlayWait = 12;
 // After our set-play kick the kicker must not touch the ball again before someone else does
 // (free-kick fault): keep it off the ball this long.
 constexpr int kAfterSetPlayKick = 12;
+// Half the view cone we count on when judging what the neck can bring into view: the v18
+// normal view is 120 degrees wide (player.cpp, change_view), less a margin.
+constexpr double kViewHalfSafe = 45.0;
 }  // namespace
 
 bool TeamDecision::our_kickoff(const world::WorldModel& wm) const {
@@ -355,6 +358,12 @@ std::optional<rcss::Command> TeamDecision::body_command(const world::WorldModel&
   if (kind == PlayModeKind::kTimeOver) return std::nullopt;
   if (!wm.self().localized) return cmd::turn(60);
   if (!wm.ball().known() || wm.ball().age > 20) return cmd::turn(60);
+  if (wm.ball().age > 6) {
+    // Lost for a while and estimated behind us, beyond what the neck can bring into view: turn
+    // the body towards the estimate (the view cone moves a wrong estimate on, so this searches).
+    const double rel = geom::angle_diff_deg(geom::dir_deg(wm.ball().pos - wm.self().pos), wm.self().body);
+    if (std::fabs(rel) > 90.0 + kViewHalfSafe) return cmd::turn(rel);
+  }
   if (kind == PlayModeKind::kPlayOn || kind == PlayModeKind::kDropBall) return play_on(wm);
   if (g.our_set_play()) return our_set_play(wm);
   if (g.their_set_play()) return their_set_play(wm);
@@ -372,7 +381,9 @@ std::optional<rcss::Command> TeamDecision::neck_command(const world::WorldModel&
     body_next += moment / (1.0 + type.inertia_moment * self.vel.norm());
   }
   double want;
-  if (wm.ball().known() && wm.ball().age <= 2) {
+  if (wm.ball().known() && wm.ball().age <= 12) {
+    // Seen lately: look where it is, or where it is estimated to be. An estimate the cone should
+    // have confirmed is moved out of the cone by the world model, so repeated looks search.
     want = geom::angle_diff_deg(geom::dir_deg(wm.ball().pos - self.pos), body_next);
   } else {
     // Scan: sweep the head from one side to the other, a view width per step.

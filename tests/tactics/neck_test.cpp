@@ -1,0 +1,66 @@
+// Where the player looks: at the ball while it is seen, still towards its estimate for a while
+// after it was lost (rather than sweeping away from it), and a sweep once it is long gone.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "support/server_messages.h"
+#include "tactics/team_decision.h"
+#include "world/world_model.h"
+
+namespace parallax::tactics {
+namespace {
+
+using test::make_see;
+using test::parse;
+using test::sb;
+
+struct Look {
+  double body_turn = 0;  // the turn this cycle (0 when none)
+  std::optional<double> neck;
+};
+
+Look look(const std::vector<rcss::Command>& cmds) {
+  Look l;
+  for (const auto& c : cmds) {
+    if (c.kind == rcss::CommandKind::kTurn) l.body_turn = std::atof(c.text.c_str() + 6);
+    if (c.kind == rcss::CommandKind::kTurnNeck) l.neck = std::atof(c.text.c_str() + 11);
+  }
+  return l;
+}
+
+// Seen five cycles at about 20 degrees left of the head, then no see for `unseen` cycles.
+world::WorldModel ball_lost_for(int unseen) {
+  const geom::Vec2 me(10.0, -5.0), ball(20.0, -1.4);
+  world::WorldModel wm("Parallax");
+  wm.on_message(parse("(init l 7 play_on)"));
+  int t = 1;
+  for (; t <= 5; ++t) {
+    wm.on_message(parse(sb(t)));
+    wm.on_message(parse(make_see(t, me, 0.0, ball)));
+  }
+  for (int k = 0; k < unseen; ++k, ++t) wm.on_message(parse(sb(t)));
+  return wm;
+}
+
+TEST(Neck, KeepsLookingAtTheEstimateOfABallLostLately) {
+  const world::WorldModel wm = ball_lost_for(4);
+  ASSERT_EQ(wm.ball().age, 4);
+  TeamDecision decision(Formation::default_formation());
+  const Look l = look(decision.decide(wm));
+  ASSERT_TRUE(l.neck.has_value());
+  const double expected = geom::dir_deg(wm.ball().pos - wm.self().pos) - wm.self().body;
+  EXPECT_NEAR(l.body_turn + *l.neck, expected, 3.0);
+}
+
+TEST(Neck, SweepsOnceTheBallIsLongGone) {
+  const world::WorldModel wm = ball_lost_for(15);
+  ASSERT_GT(wm.ball().age, 12);
+  TeamDecision decision(Formation::default_formation());
+  const Look l = look(decision.decide(wm));
+  ASSERT_TRUE(l.neck.has_value());
+  EXPECT_NEAR(std::fabs(*l.neck), 60.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace parallax::tactics
