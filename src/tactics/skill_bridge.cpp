@@ -28,8 +28,7 @@ physics::PlayerState state_of(const world::PlayerState& p) {
 
 }  // namespace
 
-skills::SkillContext make_skill_context(const world::WorldModel& wm) {
-  const auto& g = wm.game();
+physics::PlayerState self_state(const world::WorldModel& wm) {
   const auto& me = wm.self();
   physics::PlayerState self;
   self.pos = me.pos;
@@ -40,6 +39,12 @@ skills::SkillContext make_skill_context(const world::WorldModel& wm) {
   self.effort = me.effort;
   self.recovery = me.recovery;
   self.capacity = me.capacity;
+  return self;
+}
+
+skills::SkillContext make_skill_context(const world::WorldModel& wm) {
+  const auto& g = wm.game();
+  const physics::PlayerState self = self_state(wm);
   physics::BallState ball{wm.ball().pos, wm.ball().vel};
   std::vector<skills::Opponent> opps;
   for (const auto& o : wm.opponents()) {

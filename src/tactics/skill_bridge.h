@@ -12,6 +12,9 @@ namespace parallax::tactics {
 
 skills::SkillContext make_skill_context(const world::WorldModel& wm);
 
+// Our own state as the physics model takes it.
+physics::PlayerState self_state(const world::WorldModel& wm);
+
 // Every player the world model knows, for the intercept table; self first.
 std::vector<physics::InterceptPlayer> intercept_players(const world::WorldModel& wm,
                                                         int max_age = 10);

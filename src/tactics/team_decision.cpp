@@ -121,10 +121,7 @@ std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) c
     if (o.age <= 2) opp_dist = std::min(opp_dist, geom::dist(o.pos, wm.ball().pos));
   const double their_reach = sp.player_size + sp.ball_size + 0.8 + 0.3;
   if (opp_dist > their_reach) return std::nullopt;
-  physics::PlayerState me;
-  me.pos = wm.self().pos;
-  me.vel = wm.self().vel;
-  me.body = wm.self().body;
+  const physics::PlayerState me = self_state(wm);
   const double fail = physics::tackle_fail_probability(sp, me, wm.ball().pos, false);
   if (fail > 0.25) return std::nullopt;
   // Towards their goal when the tackle angle allows, else sideways away from our goal.
@@ -330,12 +327,11 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
     const auto role = formation_.slot(g.unum()).role;
     if (role == Role::kDefender || role == Role::kMidfielder) {
       const Vec2 ball = wm.ball().pos;
-      const Vec2 goal(-52.5, 0.0);
       // Blend the home spot towards the ball-goal line, more the closer the ball is to our goal.
       const double w = std::clamp((20.0 - ball.x()) / 50.0, 0.0, 0.6);
-      const Vec2 on_line = goal + (ball - goal) * std::clamp((target.x() - goal.x()) /
-                                                                 std::max(1.0, ball.x() - goal.x()),
-                                                             0.2, 0.95);
+      const double along = std::clamp((target.x() - kOurGoal.x()) / std::max(1.0, ball.x() - kOurGoal.x()),
+                                      0.2, 0.95);
+      const Vec2 on_line = kOurGoal + (ball - kOurGoal) * along;
       target = (1.0 - w) * target + w * on_line;
     }
   }

@@ -107,6 +107,7 @@ class DenoiserFilter final : public TrackFilter {
     Mat4 F = Mat4::Identity();
     Mat4 Q = Mat4::Zero();
     const Vec2 d = x_.tail<2>();
+    Vec2 push(0, 0);  // players: the mean dash along a body seen lately
     if (ball_) {
       // p' = p + v + e, v' = decay (v + e): e is movement noise (|e| <= rand |v|) or a kick.
       F.block<2, 2>(0, 2) = Matrix2d::Identity();
@@ -123,8 +124,8 @@ class DenoiserFilter final : public TrackFilter {
     } else {
       // p' = p + keep d + w, d' = keep d + w (d is the last displacement). With the body seen
       // lately, players mostly dash along it: p' = p + keep_body d + push u_body + w.
-      const bool body = m.body && prior_.body_push > 0;
-      const double keep = body ? prior_.keep_body : prior_.keep;
+      const double keep = m.body ? prior_.keep_body : prior_.keep;
+      if (m.body) push = geom::polar(prior_.body_push, *m.body);
       F.block<2, 2>(0, 2) = Matrix2d::Identity() * keep;
       F.block<2, 2>(2, 2) = Matrix2d::Identity() * keep;
       const Matrix2d W = d.norm() > 0.1 ? axis_cov(d, prior_.along, prior_.across)
@@ -134,11 +135,8 @@ class DenoiserFilter final : public TrackFilter {
       drift_gain_ *= m.decay;
     }
     x_ = F * x_;
-    if (!ball_ && m.body && prior_.body_push > 0) {
-      const Vec2 push = geom::polar(prior_.body_push, *m.body);
-      x_.head<2>() += push;
-      x_.tail<2>() += push;
-    }
+    x_.head<2>() += push;
+    x_.tail<2>() += push;
     P_ = F * P_ * F.transpose() + Q;
     guard();
   }
