@@ -23,6 +23,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options system)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 
 # One library holds every stage; each folder under src/ is one stage (see docs/architecture.md).
 file(GLOB PARALLAX_SOURCES CONFIGURE_DEPENDS
@@ -36,11 +37,12 @@ file(GLOB PARALLAX_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/comm/*.cpp
   ${CMAKE_SOURCE_DIR}/src/agent/*.cpp
   ${CMAKE_SOURCE_DIR}/src/net/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/replay/*.cpp)
+  ${CMAKE_SOURCE_DIR}/src/replay/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/analysis/*.cpp)
 add_library(parallax STATIC ${PARALLAX_SOURCES})
 target_include_directories(parallax PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(parallax PUBLIC Eigen3::Eigen Boost::boost Boost::program_options
-  Boost::system Threads::Threads ZLIB::ZLIB)
+  Boost::system Threads::Threads ZLIB::ZLIB nlohmann_json::nlohmann_json)
 
 add_executable(parallax_player src/app/player_main.cpp)
 target_link_libraries(parallax_player PRIVATE parallax)

@@ -14,6 +14,7 @@ usage() {
   cat <<'USAGE'
 Usage: scripts/batch.sh -o TEAMDIR [options]
        scripts/batch.sh --summary RESULTS.csv       (print the table of a finished batch again)
+       scripts/batch.sh --report OUT [TEAM]         (the match report of a finished batch again)
 Options:
       --help                 print this help
   -o, --opponent DIR         the other team's directory; DIR/start.sh is started with
@@ -288,9 +289,22 @@ run_match() {
 }
 
 # ---------------------------------------------------------------------------------------------
+# The match report of a batch's folder: OUT/report.txt, OUT/report.json and OUT/plots/.
+report() {  # out team
+  local rcgs=()
+  mapfile -t rcgs < <(ls "$1"/match-*/match.rcg 2>/dev/null)
+  [ ${#rcgs[@]} -gt 0 ] || { echo "batch: no game logs for the match report in $1" >&2; return 1; }
+  echo
+  echo "match report ($1/report.txt, report.json, plots/):"
+  "$root/scripts/match_report.sh" "${rcgs[@]}" --team "$2" --json "$1/report.json" --plots "$1/plots" |
+    tee "$1/report.txt"
+  return "${PIPESTATUS[0]}"
+}
+
 case "${1:-}" in
   --run-match) shift; run_match "$@"; exit 0 ;;
   --summary) [ $# -eq 2 ] || die_usage "--summary takes one CSV file"; summary "$2"; exit $? ;;
+  --report) [ $# -ge 2 ] || die_usage "--report takes a batch folder [team]"; report "$2" "${3:-Parallax}"; exit $? ;;
 esac
 
 opponent="" opponent_name="" matches=10 jobs=1 mode=synch base_port=20000 out="" csv=""
@@ -370,4 +384,9 @@ parallel --will-cite -q -j "$jobs" --joblog "$out/joblog" "${remote[@]}" \
   --match-timeout "${timeout:-}" --min-share "$min_share" ::: $(seq 1 "$matches") |
   sort -t, -k1,1n >>"$csv" || true
 echo "batch: results in $csv" >&2
-summary "$csv"
+status=0
+summary "$csv" || status=$?
+# The match report over the batch's game logs: possession, passes, shots, goals against and how
+# each goal came about, per match and with 95 % intervals, beside the W/D/L above.
+report "$out" "$team" || status=1
+exit "$status"

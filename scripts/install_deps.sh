@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(g++ cmake make libboost-dev libboost-program-options-dev libboost-system-dev
   libeigen3-dev libgtest-dev libbenchmark-dev zlib1g-dev python3 parallel procps
-  clang libclang-rt-14-dev)
+  clang libclang-rt-14-dev nlohmann-json3-dev python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

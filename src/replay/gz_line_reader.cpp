@@ -21,12 +21,22 @@ bool GzLineReader::next(std::string& line) {
   if (!file_) return false;
   auto f = static_cast<gzFile>(file_);
   for (;;) {
-    if (!gzgets(f, buf_, sizeof buf_)) return !line.empty();
+    if (!gzgets(f, buf_, sizeof buf_)) {
+      int code = Z_OK;
+      const char* msg = gzerror(f, &code);
+      if (code != Z_OK && code != Z_STREAM_END && error_.empty())
+        error_ = msg && *msg ? msg : "read error";
+      if (line.empty()) return false;
+      unterminated_ = true;
+      ++line_number_;
+      return true;
+    }
     const std::size_t len = std::strlen(buf_);
     line.append(buf_, len);
     if (len > 0 && buf_[len - 1] == '\n') {
       line.pop_back();
       if (!line.empty() && line.back() == '\r') line.pop_back();
+      ++line_number_;
       return true;
     }
   }

@@ -179,12 +179,21 @@ std::optional<RcgLog> read_rcg(const std::string& path, std::string* error) {
   std::string line;
   if (!in.next(line) || line.rfind("ULG", 0) != 0) return fail("not a text rcg: " + path);
   log.version = std::atoi(line.c_str() + 3);
+  auto problem = [&](const std::string& what) { log.problems.push_back({in.line_number(), what}); };
   rcss::PlayMode mode;
   int last_time = -1, stoppage = 0;
   while (in.next(line)) {
+    if (in.last_line_unterminated()) {
+      problem("the file ends inside this line (truncated)");
+      break;
+    }
     if (line.rfind("(show ", 0) == 0) {
       RcgShow s;
-      if (!parse_show_line(line, s)) continue;
+      if (!parse_show_line(line, s)) {
+        problem("malformed show line");
+        continue;
+      }
+      if (s.time < last_time) problem("show time goes back from " + std::to_string(last_time));
       stoppage = s.time == last_time ? stoppage + 1 : 0;
       last_time = s.time;
       s.stoppage_index = stoppage;
@@ -195,24 +204,41 @@ std::optional<RcgLog> read_rcg(const std::string& path, std::string* error) {
       long t;
       c.eat('(');
       c.atom();
-      if (!c.integer(t)) continue;
-      if (auto m = rcss::parse_play_mode(c.atom())) {
+      if (!c.integer(t)) {
+        problem("malformed playmode line");
+        continue;
+      }
+      const std::string_view name = c.atom();
+      if (auto m = rcss::parse_play_mode(name)) {
         mode = *m;
         log.playmodes.push_back({static_cast<int>(t), mode});
+      } else {
+        problem("unknown play mode '" + std::string(name) + "'");
       }
     } else if (line.rfind("(team ", 0) == 0) {
       Cursor c(line);
+      long t, sl, sr;
       c.eat('(');
       c.atom();
-      c.atom();
+      if (!c.integer(t)) {
+        problem("malformed team line");
+        continue;
+      }
       log.team_left = std::string(c.atom());
       log.team_right = std::string(c.atom());
+      if (c.integer(sl) && c.integer(sr) && sl >= 0 && sr >= 0)
+        log.scores.push_back({static_cast<int>(t), static_cast<int>(sl), static_cast<int>(sr)});
+      else
+        problem("malformed team line (scores)");
     } else if (line.rfind("(server_param ", 0) == 0 || line.rfind("(player_param ", 0) == 0 ||
                line.rfind("(player_type ", 0) == 0) {
       rcss::SExpLimits limits;
       limits.max_length = 1 << 20;
       const rcss::SExpResult r = rcss::read_sexp(line, limits);
-      if (!r.value) continue;
+      if (!r.value) {
+        problem("malformed parameter line");
+        continue;
+      }
       if (line.rfind("(server_param ", 0) == 0) {
         rcss::read_params(*r.value, log.server);
       } else if (line.rfind("(player_param ", 0) == 0) {
@@ -220,11 +246,17 @@ std::optional<RcgLog> read_rcg(const std::string& path, std::string* error) {
       } else {
         rcss::PlayerType t = rcss::default_player_type(log.server);
         rcss::read_params(*r.value, t);
+        if (t.id < 0 || t.id > 1000) {
+          problem("player type id out of range");
+          continue;
+        }
         if (t.id >= static_cast<int>(log.types.size())) log.types.resize(t.id + 1);
         log.types[t.id] = t;
       }
     }
   }
+  if (!in.error().empty())
+    log.problems.push_back({in.line_number() + 1, "read error after this line: " + in.error()});
   if (log.shows.empty()) return fail("no show lines in " + path);
   return log;
 }

@@ -75,6 +75,17 @@ struct RcgPlayModeChange {
   rcss::PlayMode mode;
 };
 
+struct RcgScore {
+  int time = 0;
+  int left = 0, right = 0;
+};
+
+// A line of the file that could not be read as what it claims to be.
+struct RcgProblem {
+  long line = 0;  // 1-based line number
+  std::string what;
+};
+
 struct RcgLog {
   int version = 0;
   rcss::ServerParams server;
@@ -83,6 +94,10 @@ struct RcgLog {
   std::vector<RcgPlayModeChange> playmodes;
   std::vector<RcgShow> shows;
   std::string team_left, team_right;
+  std::vector<RcgScore> scores;  // every (team ...) line, in order
+  // Malformed or truncated lines (skipped); empty for a clean log. Tools that must not report a
+  // silently wrong figure refuse a log with problems.
+  std::vector<RcgProblem> problems;
 
   // The type of a player in a show, falling back to the default when the id is unknown.
   const rcss::PlayerType& type_of(const RcgPlayer& p) const;
