@@ -8,6 +8,8 @@
 #include "skills/intercept.h"
 #include "skills/kick.h"
 #include "skills/movement.h"
+#include "tactics/actions.h"
+#include "tactics/defence.h"
 #include "tactics/skill_bridge.h"
 
 namespace parallax::tactics {
@@ -23,37 +25,11 @@ bool in_our_penalty_area(const Vec2& p, double margin) {
   return p.x() < -36.0 + margin && std::fabs(p.y()) < 20.16 + margin;
 }
 
-// Turn towards `target`, or dash there; nullopt when within `tol`.
-std::optional<rcss::Command> go_to(const world::WorldModel& wm, const Vec2& target, double tol,
-                                   double power) {
-  return skills::go_to_point(make_skill_context(wm), target, tol, power);
-}
-
-// A body command that keeps facing `target` (a zero turn when already facing it, so the cycle
-// still has its body command).
-rcss::Command face(const world::WorldModel& wm, const Vec2& target) {
-  if (auto c = skills::face_point(make_skill_context(wm), target)) return *c;
-  return rcss::cmd::turn(0);
-}
-
-// Kick so that the ball leaves at `speed` towards `target` (up to three kicks; this cycle's one).
-rcss::Command kick_to(const world::WorldModel& wm, const Vec2& target, double speed) {
-  const Vec2 vel = geom::polar(speed, geom::dir_deg(target - wm.ball().pos));
-  const auto ctx = make_skill_context(wm);
-  if (auto c = skills::kick_to_velocity(ctx, vel)) return *c;
-  if (auto c = skills::fastest_kick(ctx, geom::dir_deg(vel)).first()) return *c;
-  return rcss::cmd::kick(100, geom::angle_diff_deg(geom::dir_deg(vel), wm.self().body));
-}
-
-double dash_power(const world::WorldModel& wm, double wanted, bool urgent) {
-  return skills::sustainable_dash_power(make_skill_context(wm), wanted, urgent);
-}
-
 // Cycles of a set play we wait before kicking, so teammates can take their positions.
 constexpr int kSetPlayWait = 12;
-// After our set-play kick the kicker must not touch the ball again before someone else does
-// (free-kick fault): keep it off the ball this long.
-constexpr int kAfterSetPlayKick = 12;
+// After our set-play kick the taker stays this far from the ball until another player has
+// touched it: running into it after a dash is a free-kick fault (a touch, not only a kick).
+constexpr double kTakerKeepAway = 2.5;
 // Half the view cone we count on when judging what the neck can bring into view: the v18
 // normal view is 120 degrees wide (player.cpp, change_view), less a margin.
 constexpr double kViewHalfSafe = 45.0;
@@ -87,29 +63,24 @@ int TeamDecision::nearest_teammate_to_ball(const world::WorldModel& wm, bool inc
 }
 
 int TeamDecision::teammates_ahead(int* my_cycles) const {
-  const int self = table_.self_index();
+  const int self = situation_.table.self_index();
   if (self < 0) return -1;
-  const int mine = table_.results()[static_cast<std::size_t>(self)].cycles;
+  const int mine = situation_.table.results()[static_cast<std::size_t>(self)].cycles;
   if (my_cycles) *my_cycles = mine;
   if (mine < 0) return -1;
   int ahead = 0;
-  for (std::size_t i = 0; i < table_rows_.size(); ++i) {
-    const auto& row = table_rows_[i];
+  for (std::size_t i = 0; i < situation_.rows.size(); ++i) {
+    const auto& row = situation_.rows[i];
     if (!row.teammate || row.self || row.unum == 1) continue;  // the goalie stays home
-    const int theirs = table_.results()[i].cycles;
+    const int theirs = situation_.table.results()[i].cycles;
     if (theirs < 0) continue;
     // Ties go to the lower number so exactly one player goes.
-    if (theirs < mine || (theirs == mine && row.unum != 0 && row.unum < table_rows_[0].unum)) ++ahead;
+    if (theirs < mine || (theirs == mine && row.unum != 0 && row.unum < situation_.rows[0].unum)) ++ahead;
   }
   return ahead;
 }
 
 bool TeamDecision::i_am_fastest(int* my_cycles) const { return teammates_ahead(my_cycles) == 0; }
-
-bool TeamDecision::second_fastest() const {
-  int mine = 0;
-  return teammates_ahead(&mine) == 1 && mine <= 15;
-}
 
 std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) const {
   const auto& g = wm.game();
@@ -123,7 +94,9 @@ std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) c
   if (opp_dist > their_reach) return std::nullopt;
   const physics::PlayerState me = self_state(wm);
   const double fail = physics::tackle_fail_probability(sp, me, wm.ball().pos, false);
-  if (fail > 0.25) return std::nullopt;
+  // Near our goal an opponent on the ball is about to shoot: a riskier tackle is worth it.
+  const double max_fail = wm.ball().pos.x() < -25.0 ? 0.4 : 0.25;
+  if (fail > max_fail) return std::nullopt;
   // Towards their goal when the tackle angle allows, else sideways away from our goal.
   const double goal_dir = geom::dir_deg(Vec2(52.5, 0.0) - wm.ball().pos);
   const double angle = std::clamp(geom::angle_diff_deg(goal_dir, me.body), -90.0, 90.0);
@@ -157,7 +130,7 @@ std::optional<rcss::Command> TeamDecision::before_kick_off(const world::WorldMod
   return cmd::turn(60);  // look around until the ball is found
 }
 
-std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm) {
+std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm, bool set_play) {
   const auto& self = wm.self();
   const Vec2 ball = wm.ball().pos;
   const double goal_dist = geom::dist(ball, kTheirGoal);
@@ -199,7 +172,7 @@ std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm) 
     const Vec2 wing(std::min(ball.x() + 35.0, 10.0), ball.y() >= 0 ? 30.0 : -30.0);
     return kick_to(wm, wing, 3.0);
   }
-  if (best && (nearest_opp < 6.0 || best->x() > self.pos.x() + 5.0)) {
+  if (best && (set_play || nearest_opp < 6.0 || best->x() > self.pos.x() + 5.0)) {
     const double d = geom::dist(*best, ball);
     const double decay = wm.game().server().ball_decay;
     return kick_to(wm, *best, std::min(3.0, d * (1.0 - decay) + 0.9));
@@ -220,6 +193,8 @@ std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm) 
       best_dir = dir;
     }
   }
+  // A restart's taker may not follow his own kick: no dribble, kick it long into space.
+  if (set_play) return kick_to(wm, ball + geom::polar(25.0, best_dir), 2.6);
   if (nearest_opp < 2.5) return kick_to(wm, ball + geom::polar(20.0, best_dir), 2.2);
   return kick_to(wm, ball + geom::polar(10.0, best_dir), 0.85);
 }
@@ -233,6 +208,11 @@ std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel&
                                 : nearest_teammate_to_ball(wm, false) == g.unum() &&
                                       !(in_our_penalty_area(ball, 0.0) &&
                                         g.play_mode().kind != PlayModeKind::kKickOff);
+  if (taker_lock_ && !wm.ball_kickable()) {  // kicked already (a goal kick still in the area)
+    if (g.goalie()) return goalie_guard(wm);
+    return play_on(wm);
+  }
+  if (g.goalie() && goalie_takes) return goalie_with_ball(wm, goalie_mem_, mode_start_cycle_);
   if (!taker) {
     if (g.goalie()) return goalie_play(wm);
     return position(wm, formation_.position(g.unum(), ball));
@@ -241,8 +221,7 @@ std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel&
     const long waited = g.cycles_sensed() - mode_start_cycle_;
     const int wait = g.play_mode().kind == PlayModeKind::kKickOff ? 3 : kSetPlayWait;
     if (waited < wait) return face(wm, kTheirGoal);
-    set_play_kick_cycle_ = g.cycles_sensed();
-    return on_ball(wm);
+    return on_ball(wm, true);
   }
   if (auto c = go_to(wm, ball, 0.7, 100.0)) return c;
   return face(wm, kTheirGoal);
@@ -269,80 +248,59 @@ std::optional<rcss::Command> TeamDecision::their_set_play(const world::WorldMode
 
 std::optional<rcss::Command> TeamDecision::goalie_play(const world::WorldModel& wm) {
   const auto& g = wm.game();
-  const auto& sp = g.server();
-  const auto& self = wm.self();
-  const Vec2 ball = wm.ball().pos;
-  const bool play_on = g.play_mode().kind == PlayModeKind::kPlayOn;
-  const double ball_dist = geom::dist(ball, self.pos);
-  const double catch_reach = sp.catchable_area_l * g.self_type().catchable_area_l_stretch;
-  if (play_on && wm.ball().age == 0 && ball_dist < catch_reach - 0.1 &&
-      in_our_penalty_area(ball, -0.3) && g.cycles_sensed() - last_catch_cycle_ > sp.catch_ban_cycle) {
-    last_catch_cycle_ = g.cycles_sensed();
-    return cmd::catch_ball(geom::angle_diff_deg(geom::dir_deg(ball - self.pos), self.body));
-  }
-  if (wm.ball_kickable() && (play_on || g.our_set_play())) {
-    if (!play_on && g.cycles_sensed() - mode_start_cycle_ < 25) return face(wm, Vec2(0, 0));
-    set_play_kick_cycle_ = g.cycles_sensed();
-    const Vec2 target(-15.0, ball.y() >= 0 ? 28.0 : -28.0);
-    return kick_to(wm, target, 3.0);
-  }
-  int my_cycles = 0;
-  // Leave the goal only for a ball we reach before every opponent: a goalie dribbled round
-  // outside his goal concedes more than one who waits on the line.
-  const int opp_cycles = table_.opponent_cycles();
-  if (play_on && in_our_penalty_area(ball, 2.0) && i_am_fastest(&my_cycles) &&
-      (opp_cycles < 0 || my_cycles < opp_cycles))
-    return intercept(wm, my_cycles);
-  if (g.our_set_play() && in_our_penalty_area(ball, 0.0)) {  // goal kick or caught ball
-    if (auto c = go_to(wm, ball, 0.7, 100.0)) return c;
-    return face(wm, Vec2(0, 0));
-  }
-  // Stand on the line from the goal centre to the ball, further out as the ball comes closer.
-  const Vec2 to_ball = ball - kOurGoal;
-  // Close to the line for near balls (a shot cannot be lobbed or dribbled round him), a little
-  // further out for far ones.
-  const double r = std::clamp(0.12 * to_ball.norm(), 1.0, 4.0);
-  Vec2 target = kOurGoal + (to_ball.norm() > 0.1 ? Vec2(to_ball.normalized() * r) : Vec2(r, 0));
-  target.x() = std::max(target.x(), -51.5);
-  if (auto c = go_to(wm, target, 0.6, dash_power(wm, 80.0, false))) return c;
-  return face(wm, ball);
+  if (g.our_set_play() && in_our_penalty_area(wm.ball().pos, 0.0))  // goal kick or caught ball
+    return goalie_with_ball(wm, goalie_mem_, mode_start_cycle_);
+  return goalie_play_on(wm, situation_, goalie_mem_, events_);
+}
+
+std::optional<rcss::Command> TeamDecision::move_to(const world::WorldModel& wm, const Vec2& target, bool urgent) {
+  if (!urgent) return position(wm, target);
+  if (auto c = go_to(wm, target, 0.5, dash_power(wm, 100.0, true))) return c;
+  return face(wm, wm.ball().pos);
 }
 
 std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) {
   const auto& g = wm.game();
-  if (g.goalie()) return goalie_play(wm);
-  const bool just_kicked_set_play = g.cycles_sensed() - set_play_kick_cycle_ < kAfterSetPlayKick;
-  if (wm.ball_kickable() && !just_kicked_set_play) return on_ball(wm);
-  if (!just_kicked_set_play) {
-    if (auto t = tackle(wm)) return t;
+  if (g.goalie()) {
+    // After his own restart kick he may not touch the ball again (catch included) until
+    // someone else has: guard the goal meanwhile.
+    if (taker_lock_ && taker_dashed_) return goalie_guard(wm);
+    if (taker_lock_ && wm.ball_kickable()) return goalie_with_ball(wm, goalie_mem_, -1000);
+    if (taker_lock_) return goalie_guard(wm);
+    return goalie_play(wm);
   }
-  int my_cycles = 0;
-  if (!just_kicked_set_play && i_am_fastest(&my_cycles)) return intercept(wm, my_cycles);
-  Vec2 target = formation_.position(g.unum(), wm.ball().pos);
-  // When they will have the ball first, the second-fastest of us presses the ball too, and the
-  // defenders step between the ball and our goal.
-  const int opp = table_.opponent_cycles();
-  if (opp >= 0 && (table_.teammate_cycles() < 0 || opp < table_.teammate_cycles())) {
-    if (second_fastest()) return intercept(wm, my_cycles);
-    const auto role = formation_.slot(g.unum()).role;
-    if (role == Role::kDefender || role == Role::kMidfielder) {
-      const Vec2 ball = wm.ball().pos;
-      // Blend the home spot towards the ball-goal line, more the closer the ball is to our goal.
-      const double w = std::clamp((20.0 - ball.x()) / 50.0, 0.0, 0.6);
-      const double along = std::clamp((target.x() - kOurGoal.x()) / std::max(1.0, ball.x() - kOurGoal.x()),
-                                      0.2, 0.95);
-      const Vec2 on_line = kOurGoal + (ball - kOurGoal) * along;
-      target = (1.0 - w) * target + w * on_line;
+  // The taker of our last set play: more kicks of the same sequence are allowed, anything after
+  // a dash (even running into the ball) is a free-kick fault until someone else touches it.
+  const bool locked = taker_lock_;
+  if (wm.ball_kickable() && !(locked && taker_dashed_)) return on_ball(wm, locked);
+  if (locked) {
+    Vec2 target = formation_.position(g.unum(), wm.ball().pos);
+    const Vec2 away = wm.self().pos - wm.ball().pos;
+    if (geom::dist(target, wm.ball().pos) < kTakerKeepAway)
+      target = wm.ball().pos + (away.norm() > 0.1 ? Vec2(away.normalized()) : Vec2(-1.0, 0.0)) * kTakerKeepAway;
+    if (geom::dist(wm.self().pos, wm.ball().pos) < kTakerKeepAway + 0.5) {
+      target = wm.ball().pos + (away.norm() > 0.1 ? Vec2(away.normalized()) : Vec2(-1.0, 0.0)) * (kTakerKeepAway + 1.0);
+      if (auto c = go_to(wm, target, 0.3, 100.0)) return c;
     }
+    return position(wm, target);
+  }
+  if (auto t = tackle(wm)) return t;
+  const Situation& s = situation_;
+  int my_cycles = 0;
+  const bool fastest = i_am_fastest(&my_cycles);
+  // The fastest of us goes for the ball, unless they have it clearly first: then the press
+  // below decides who confronts the holder.
+  if (fastest && (!s.they_win_ball || my_cycles <= s.their_cycles + 2)) return intercept(wm, my_cycles);
+  const Vec2 ball = wm.ball().pos;
+  Vec2 target = formation_.position(g.unum(), ball);
+  if (s.they_win_ball) {
+    const DefenceTarget d =
+        defence_target(s, g.unum(), formation_.slot(g.unum()).role, target, ball, my_cycles);
+    if (d.take_ball) return intercept(wm, my_cycles);
+    return move_to(wm, d.pos, d.urgent);
   }
   // Stay onside: not beyond the second-last opponent or the ball, whichever is further.
-  std::vector<double> opp_x;
-  for (const auto& o : wm.opponents())
-    if (o.age < 20) opp_x.push_back(o.pos.x());
-  std::sort(opp_x.rbegin(), opp_x.rend());
-  const double second_last = opp_x.size() >= 2 ? opp_x[1] : 0.0;
-  const double offside_line = std::max({wm.ball().pos.x(), second_last, 0.0});
-  target.x() = std::min(target.x(), offside_line - 0.8);
+  target.x() = std::min(target.x(), s.offside_line_x - 0.8);
   return position(wm, target);
 }
 
@@ -381,6 +339,15 @@ std::optional<rcss::Command> TeamDecision::neck_command(const world::WorldModel&
     // Seen lately: look where it is, or where it is estimated to be. An estimate the cone should
     // have confirmed is moved out of the cone by the world model, so repeated looks search.
     want = geom::angle_diff_deg(geom::dir_deg(wm.ball().pos - self.pos), body_next);
+    // A marker whose opponent has not been seen for a while looks at him while the ball is
+    // fresh: the marking is decided on that estimate.
+    const Assignment* mark = my_mark(situation_, wm.game().unum());
+    if (mark && wm.ball().age == 0 && mark->opponent_index >= 0 &&
+        mark->opponent_index < static_cast<int>(wm.opponents().size())) {
+      const auto& o = wm.opponents()[static_cast<std::size_t>(mark->opponent_index)];
+      const double rel = geom::angle_diff_deg(geom::dir_deg(o.pos - self.pos), body_next);
+      if (o.age > 3 && std::fabs(rel) <= 90.0) want = rel;
+    }
   } else {
     // Scan: sweep the head from one side to the other, a view width per step.
     want = self.neck + neck_scan_ * 60.0;
@@ -402,11 +369,28 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
     last_mode_ = g.play_mode();
     mode_start_cycle_ = g.cycles_sensed();
   }
-  table_rows_ = intercept_players(wm);
-  table_.update(g.server(), physics::BallState{wm.ball().pos, wm.ball().vel}, table_rows_);
+  situation_ = build_situation(wm, formation_);
+  if (g.play_mode().kind != PlayModeKind::kPlayOn) {
+    goalie_mem_.last_kicker = Kicker::kNone;
+  } else if (const Kicker k = ball_toucher(wm); k != Kicker::kNone) {
+    goalie_mem_.last_kicker = k;
+  }
   std::vector<rcss::Command> out;
   const auto body = body_command(wm);
   if (body) out.push_back(*body);
+  // The taker lock (see play_on): set by a kick in our own restart, kept through more kicks,
+  // marked by a dash, lifted when another player is at the ball or play stops again.
+  const bool kick = body && (body->kind == rcss::CommandKind::kKick);
+  if (g.our_set_play() && kick) {
+    taker_lock_ = true;
+    taker_dashed_ = false;
+    lock_mode_ = g.play_mode();
+  } else if (taker_lock_) {
+    const Kicker k = ball_toucher(wm);
+    const bool same_restart = g.play_mode().kind == PlayModeKind::kPlayOn || g.play_mode() == lock_mode_;
+    if (!same_restart || k == Kicker::kTeammate || k == Kicker::kOpponent) taker_lock_ = false;
+    if (body && body->kind == rcss::CommandKind::kDash) taker_dashed_ = true;
+  }
   if (auto neck = neck_command(wm, body)) out.push_back(*neck);
   return out;
 }

@@ -8,6 +8,8 @@
 #include "physics/intercept.h"
 #include "rcss/commands.h"
 #include "tactics/formation.h"
+#include "tactics/goalie.h"
+#include "tactics/situation.h"
 #include "world/world_model.h"
 
 namespace parallax::tactics {
@@ -29,16 +31,17 @@ class TeamDecision {
   std::optional<rcss::Command> their_set_play(const world::WorldModel& wm);
   std::optional<rcss::Command> play_on(const world::WorldModel& wm);
   std::optional<rcss::Command> goalie_play(const world::WorldModel& wm);
-  std::optional<rcss::Command> on_ball(const world::WorldModel& wm);
+  // With the ball: shoot, pass, clear or dribble. `set_play`: a restart (or the rest of its kick
+  // sequence), where the taker may not touch the ball again after a dash: no dribble.
+  std::optional<rcss::Command> on_ball(const world::WorldModel& wm, bool set_play = false);
   std::optional<rcss::Command> position(const world::WorldModel& wm, Vec2 target);
+  std::optional<rcss::Command> move_to(const world::WorldModel& wm, const Vec2& target, bool urgent);
   std::optional<rcss::Command> neck_command(const world::WorldModel& wm,
                                             const std::optional<rcss::Command>& body);
   // True when we are the teammate expected to reach the ball first.
   bool i_am_fastest(int* my_cycles) const;
   // How many teammates (the goalie aside) reach the ball before us; -1 when we cannot.
   int teammates_ahead(int* my_cycles) const;
-  // Second of ours to the ball (the goalie aside): presses when they get there first.
-  bool second_fastest() const;
   // A tackle when an opponent contests a ball we can win with high probability.
   std::optional<rcss::Command> tackle(const world::WorldModel& wm) const;
   // Runs the self-intercept skill; logs the prediction when an intercept starts.
@@ -48,14 +51,17 @@ class TeamDecision {
   bool our_kickoff(const world::WorldModel& wm) const;
 
   Formation formation_;
-  physics::InterceptTable table_;  // refreshed every decision
-  std::vector<physics::InterceptPlayer> table_rows_;
+  Situation situation_;  // rebuilt every decision: intercept table, press, marks, lines
+  GoalieMemory goalie_mem_;
   std::vector<std::string> events_;
   long last_intercept_cycle_ = -1000;
   rcss::PlayMode last_mode_;
   long mode_start_cycle_ = 0;
-  long set_play_kick_cycle_ = -1000;
-  long last_catch_cycle_ = -1000;
+  // We took our side's last restart and nobody else has touched the ball since; whether we
+  // dashed since the kick.
+  bool taker_lock_ = false;
+  bool taker_dashed_ = false;
+  rcss::PlayMode lock_mode_;
   int last_body_turn_sign_ = 1;
   int neck_scan_ = 1;
   bool conceded_last_goal_ = false;

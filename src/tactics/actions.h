@@ -1,0 +1,25 @@
+// The small body actions every behaviour uses, on the world model: go to a point, face a point,
+// kick the ball away at a speed, a sustainable dash power. Each returns this cycle's command.
+#pragma once
+
+#include <optional>
+
+#include "rcss/commands.h"
+#include "world/world_model.h"
+
+namespace parallax::tactics {
+
+using geom::Vec2;
+
+// Turn towards `target`, or dash there; nullopt when within `tol`.
+std::optional<rcss::Command> go_to(const world::WorldModel& wm, const Vec2& target, double tol, double power);
+// A body command that keeps facing `target` (a zero turn when already facing it, so the cycle
+// still has its body command).
+rcss::Command face(const world::WorldModel& wm, const Vec2& target);
+// Kick so that the ball leaves at `speed` towards `target` (up to three kicks; this cycle's one).
+rcss::Command kick_to(const world::WorldModel& wm, const Vec2& target, double speed);
+// The first speed that brings a ball `dist` m away with `arrive` m/s left (capped at `max`).
+double pass_speed(const world::WorldModel& wm, double dist, double arrive = 0.9, double max = 3.0);
+double dash_power(const world::WorldModel& wm, double wanted, bool urgent);
+
+}  // namespace parallax::tactics

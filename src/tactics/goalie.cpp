@@ -1,0 +1,213 @@
+// The goalie; see goalie.h.
+#include "tactics/goalie.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "skills/context.h"
+#include "skills/intercept.h"
+#include "skills/movement.h"
+#include "tactics/actions.h"
+#include "tactics/skill_bridge.h"
+
+namespace parallax::tactics {
+
+namespace cmd = rcss::cmd;
+using rcss::PlayModeKind;
+
+namespace {
+// A catch is tried from this server probability up (a failed try starts the ban all the same).
+constexpr double kMinCatchProbability = 0.7;
+// Wait this long with the ball in hand so teammates spread out (the set play times out at 100).
+constexpr int kHoldCycles = 20;
+// Ball within this distance of our goal: the goalie moves at full effort.
+constexpr double kUrgentDistance = 35.0;
+// How far out the goalie stands at most: deeper positions leave him too little time for a shot
+// to the far post (HELIOS base keeps x = -49.8, 2.7 m out).
+constexpr double kMaxGuardDepth = 3.0;
+
+// Moves the goalie to `target` keeping his body across the goal (facing +-90 degrees), so that a
+// sideways step along the line is a plain forward or backward dash with no turn first: a shot
+// leaves him no time to turn (HELIOS base's goalie does the same). Far moves turn as usual.
+rcss::Command goalie_move(const world::WorldModel& wm, const Vec2& target, double tol, double power) {
+  const auto& g = wm.game();
+  const auto& self = wm.self();
+  const physics::PlayerState s = self_state(wm);
+  const Vec2 next = self.pos + self.vel;
+  if (geom::dist(next, target) <= tol) {
+    const double side = geom::angle_diff_deg(self.body, 90.0);
+    const double want = std::fabs(side) <= 90.0 ? 90.0 : -90.0;
+    if (std::fabs(geom::angle_diff_deg(self.body, want)) > 12.0) return face(wm, self.pos + geom::polar(10.0, want));
+    if (auto c = skills::stop(make_skill_context(wm))) return *c;
+    return cmd::turn(0);
+  }
+  physics::ReachOptions ro;
+  ro.tolerance = tol;
+  ro.max_power = power;
+  const auto c = physics::reach_command(g.server(), g.self_type(), s, target, physics::ReachMode::kAuto, ro);
+  if (c.action == physics::BodyAction::kNone) return face(wm, wm.ball().pos);
+  return skills::to_command(c);
+}
+
+}  // namespace
+
+Kicker ball_toucher(const world::WorldModel& wm) {
+  const auto& g = wm.game();
+  const Vec2 ball = wm.ball().pos;
+  const double reach = g.self_type().kickable_area(g.server()) + 0.2;
+  Kicker who = Kicker::kNone;
+  double best = reach;
+  if (geom::dist(wm.self().pos, ball) < best) {
+    best = geom::dist(wm.self().pos, ball);
+    who = Kicker::kSelf;
+  }
+  for (const auto& t : wm.teammates())
+    if (t.age <= 1 && geom::dist(t.pos, ball) < best) {
+      best = geom::dist(t.pos, ball);
+      who = Kicker::kTeammate;
+    }
+  for (const auto& o : wm.opponents())
+    if (o.age <= 1 && geom::dist(o.pos, ball) < best + 0.3) {  // an opponent close too: his
+      best = geom::dist(o.pos, ball);                           // touch makes a catch legal
+      who = Kicker::kOpponent;
+    }
+  return who;
+}
+
+std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from) {
+  std::optional<Vec2> best;
+  double best_score = -1e9;
+  for (const auto& t : wm.teammates()) {
+    if (t.age > 4 || t.goalie || t.unum == 1) continue;
+    const double d = geom::dist(t.pos, from);
+    if (d < 8.0 || d > 40.0 || t.pos.x() < -40.0) continue;
+    double room = 15.0;
+    for (const auto& o : wm.opponents()) {
+      if (o.age > 10) continue;
+      // An opponent near the throw's line counts as near him too.
+      const Vec2 to = t.pos - from;
+      const double along = std::clamp((o.pos - from).dot(to) / to.squaredNorm(), 0.0, 1.0);
+      const double lane = geom::dist(o.pos, from + along * to) / std::max(0.3, along);
+      room = std::min({room, geom::dist(o.pos, t.pos), 0.5 * lane});
+    }
+    const double score = room - 0.05 * d + 0.03 * (t.pos.x() + 52.5);
+    if (score > best_score) {
+      best_score = score;
+      best = t.pos;
+    }
+  }
+  if (best && best_score < 3.0) return std::nullopt;  // nobody free enough: clear long instead
+  return best;
+}
+
+std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,
+                                              long mode_start_cycle) {
+  const auto& g = wm.game();
+  const Vec2 ball = wm.ball().pos;
+  const long now = g.cycles_sensed();
+  const long waited = now - mode_start_cycle;
+  const bool caught = g.play_mode().kind == PlayModeKind::kFreeKick ||
+                      g.play_mode().kind == PlayModeKind::kGoalieCatchBall;
+  // After a catch: one move to the side of the area with more room (the ball moves with him).
+  if (caught && waited >= 2 && mem.last_move < mode_start_cycle) {
+    double room_pos = 0.0, room_neg = 0.0;
+    for (const auto& o : wm.opponents()) {
+      if (o.age > 20) continue;
+      const double d = o.pos.y() >= 0 ? 1.0 : -1.0;
+      (d > 0 ? room_pos : room_neg) += 1.0 / std::max(3.0, geom::dist(o.pos, Vec2(-40.0, 12.0 * d)));
+    }
+    const double side = room_pos <= room_neg ? 1.0 : -1.0;
+    mem.last_move = now;
+    return cmd::move(-40.0, 12.0 * side);
+  }
+  if (!wm.ball_kickable()) {
+    if (auto c = go_to(wm, ball, 0.7, 100.0)) return c;
+    return face(wm, Vec2(0, 0));
+  }
+  if (waited < kHoldCycles) return face(wm, Vec2(0, 0));
+  if (auto t = free_teammate(wm, ball)) return kick_to(wm, *t, pass_speed(wm, geom::dist(*t, ball), 1.0));
+  const Vec2 wing(-10.0, ball.y() >= 0 ? 30.0 : -30.0);
+  return kick_to(wm, wing, 3.0);
+}
+
+std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
+                                            GoalieMemory& mem, std::vector<std::string>& events) {
+  const auto& g = wm.game();
+  const auto& sp = g.server();
+  const auto& type = g.self_type();
+  const auto& self = wm.self();
+  const Vec2 ball = wm.ball().pos;
+  const long now = g.cycles_sensed();
+
+  CatchSituation cs;
+  cs.play_on = g.play_mode().kind == PlayModeKind::kPlayOn;
+  cs.ball = ball;
+  cs.cycles_since_catch = static_cast<int>(std::min<long>(now - mem.last_catch_attempt, 1000));
+  cs.last_kicker = mem.last_kicker;
+  const bool may_catch = catch_allowed(sp, cs, 0.3);
+  if (may_catch && wm.ball().age <= 1) {
+    const CatchChance c = best_catch(sp, type, self.pos, self.body, ball);
+    if (c.probability >= kMinCatchProbability) {
+      mem.last_catch_attempt = now;
+      events.push_back("catch time " + std::to_string(g.time()));
+      return cmd::catch_ball(c.dir);
+    }
+  }
+  if (wm.ball_kickable()) {
+    // Not catchable (outside the area, a back pass, the ban): clear it high and wide.
+    const Vec2 wing(std::min(ball.x() + 35.0, 0.0), ball.y() >= 0 ? 32.0 : -32.0);
+    return kick_to(wm, wing, 3.0);
+  }
+  // A shot on its way: onto its path, as early as the reach model allows.
+  if (wm.ball().age <= 2 && wm.ball().vel_age <= 2) {
+    if (const auto shot = predict_shot(sp, ball, wm.ball().vel)) {
+      SaveOptions so;
+      so.may_catch = may_catch || catch_allowed(sp, CatchSituation{cs.play_on, shot->point, cs.cycles_since_catch,
+                                                                   cs.last_kicker, Kicker::kNone}, 0.3);
+      const auto save = plan_save(sp, type, self_state(wm), *shot, so);
+      if (save && save->first.action != physics::BodyAction::kNone) {
+        events.push_back("save time " + std::to_string(g.time()) + " in " + std::to_string(save->cycle));
+        return skills::to_command(save->first);
+      }
+      if (!save) {
+        // Out of reach by the model: still the best bet is the point of the path nearest to us.
+        Vec2 target = shot->point;
+        double best = 1e9;
+        for (const auto& p : shot->path) {
+          const double d = geom::dist(p, self.pos);
+          if (d < best) {
+            best = d;
+            target = p;
+          }
+        }
+        target.x() = std::max(target.x(), -52.3);
+        return goalie_move(wm, target, 0.3, 100.0);
+      }
+      if (save) return face(wm, ball);  // already on the path: wait for it
+    }
+  }
+  // A ball he reaches first, in or just outside the area: go and get it.
+  const int self_row = s.table.self_index();
+  if (cs.play_on && self_row >= 0) {
+    const auto& mine = s.table.results()[static_cast<std::size_t>(self_row)];
+    const bool first = mine.cycles >= 0 && (s.their_cycles < 0 || mine.cycles + 1 < s.their_cycles) &&
+                       (s.our_cycles < 0 || mine.cycles <= s.our_cycles);
+    const Vec2 at = mine.ball_pos;
+    if (first && at.x() < -34.0 && std::fabs(at.y()) < 22.0) {
+      if (auto c = skills::intercept(make_skill_context(wm))) return c;
+    }
+  }
+  return goalie_guard(wm);
+}
+
+rcss::Command goalie_guard(const world::WorldModel& wm) {
+  const Vec2 ball = wm.ball().pos;
+  GuardOptions go;
+  go.max_depth = kMaxGuardDepth;
+  const Vec2 guard = goalie_guard_point(ball, go);
+  const bool urgent = geom::dist(ball, Vec2(-52.5, 0.0)) < kUrgentDistance;
+  const double power = dash_power(wm, urgent ? 100.0 : 60.0, urgent);
+  return goalie_move(wm, guard, urgent ? 0.4 : 1.0, power);
+}
+
+}  // namespace parallax::tactics

@@ -1,0 +1,45 @@
+// The goalie in play: catch what the rules allow, move onto a shot's path, come out for a ball
+// he reaches first, and otherwise stand on the bisector of the angle to the posts at a depth set
+// by the ball (goalie_geometry.h). With the ball in his hands: move to the side of the area where
+// a teammate is free and throw it to him within the time allowed.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rcss/commands.h"
+#include "tactics/goalie_geometry.h"
+#include "tactics/situation.h"
+#include "world/world_model.h"
+
+namespace parallax::tactics {
+
+// What the goalie remembers between cycles.
+struct GoalieMemory {
+  long last_catch_attempt = -1000;  // cycles_sensed of the last catch command (the ban starts there)
+  long last_move = -1000;           // after a catch: the move to a better spot
+  long holding_since = -1;          // cycles_sensed when the current set play with the ball began
+  Kicker last_kicker = Kicker::kNone;  // who last had the ball at his feet, as we saw it
+};
+
+// Who last had the ball within kicking distance, from this cycle's picture (kNone when nobody is
+// close): the back-pass rule needs to know whether a teammate kicked it to the goalie.
+Kicker ball_toucher(const world::WorldModel& wm);
+
+// The goalie's command in play_on.
+std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
+                                            GoalieMemory& mem, std::vector<std::string>& events);
+
+// Only guarding: to the spot on the post bisector (used while he may not touch the ball).
+rcss::Command goalie_guard(const world::WorldModel& wm);
+
+// The goalie with the ball in his hands or at a goal kick (our set play inside our area).
+std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,
+                                              long mode_start_cycle);
+
+// The teammate to throw to: the one with the most room (distance to the nearest opponent, less
+// for a long throw), in front of our area; nullopt when nobody is seen.
+std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from);
+
+}  // namespace parallax::tactics

@@ -1,0 +1,149 @@
+// Geometry of our goal for the goalie and the defenders, as pure functions of plain values: where
+// the goalie stands when no shot is coming, whether a ball is a shot on our goal, the earliest
+// cycle he can catch (or kick away) it, the catch rules and the server's catch probability.
+// Our frame: our goal line is x = -52.5, the posts at y = +-7.01.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "geom/vec2.h"
+#include "physics/reach.h"
+#include "physics/state.h"
+#include "rcss/params.h"
+
+namespace parallax::tactics {
+
+using geom::Vec2;
+
+// Our goal and its areas (rcssserver's field constants, our frame).
+constexpr double kGoalLineX = -52.5;
+constexpr double kGoalHalfWidth = 7.01;
+constexpr double kGoalAreaX = -47.0;          // goal_area_length 5.5 in front of the line
+constexpr double kGoalAreaHalfWidth = 9.16;
+constexpr double kPenaltyAreaX = -36.0;       // penalty_area_length 16.5
+constexpr double kPenaltyAreaHalfWidth = 20.16;
+
+// True when `p` is strictly inside our goal area grown by `margin` on its open sides.
+bool in_our_goal_area(const Vec2& p, double margin = 0.0);
+
+// `p` if it is outside our goal area (grown by `margin`); otherwise the nearest point just out of
+// it: where the segment from `from` to `p` enters the area when `from` is outside, else the
+// nearest point of the area's front (x = -47) or side (|y| = 9.16) edge.
+Vec2 keep_out_of_goal_area(const Vec2& p, const Vec2& from, double margin = 0.1);
+
+// The server's penalty-area test for a catch (Referee::inPenaltyArea: the area grown by the ball
+// size, since a ball partly inside counts), shrunk by `margin` on the three field sides.
+bool ball_in_our_penalty_area(const rcss::ServerParams& sp, const Vec2& ball, double margin = 0.0);
+
+// Where the bisector of the angle under which `ball` sees our posts meets the goal line (by the
+// bisector theorem it splits the posts in the ratio of the ball's distances to them).
+Vec2 posts_bisector_point(const Vec2& ball);
+
+struct GuardOptions {
+  double depth_rate = 0.2;   // depth per metre of ball distance (plus depth_base)
+  double depth_base = 0.5;
+  double max_depth = 6.0;    // never farther out than this
+  double max_fraction = 1.0 / 3.0;  // nor farther than this share of the ball distance
+  double min_x = -52.0;      // at least 0.5 m in front of the goal line
+};
+
+// The goalie's spot when no shot is on its way. Rule: on the bisector of the post angle seen from
+// the ball, at depth d from the bisector's goal-line point G measured along the bisector, with
+//   d = min(max_depth, max_fraction * D, depth_base + depth_rate * D) * (0.4 + 0.6 * cos(phi)),
+// D = |ball - G| and phi the bisector's angle to the goal's normal. So d grows with the ball's
+// distance, and stays small for a close ball (D/3: he can still reach the far-post side of the
+// line before a shot from there arrives) and for a wide one (cos(phi) -> 0). Finally x >= min_x:
+// slid along the bisector when that costs at most 1 m of extra depth, else clamped.
+Vec2 goalie_guard_point(const Vec2& ball, const GuardOptions& opt = {});
+
+// A point on the segment from the ball holder to `goal` (our goal centre, or
+// posts_bisector_point(holder)) at `distance` m from the holder (clamped to the segment), kept
+// out of our goal area for a field player.
+Vec2 blocking_point(const Vec2& holder, const Vec2& goal, double distance);
+
+struct ShotOnGoal {
+  int cycle = -1;              // first cycle the ball is over the line (when the server scores)
+  Vec2 point = Vec2::Zero();   // where its path crosses x = -52.5
+  std::vector<Vec2> path;      // ball positions at cycles 0..cycle
+};
+
+// Steps the ball noise-free (physics::step_ball: pos += vel, vel *= ball_decay) until it is over
+// our goal line (x < -52.5 - ball_size, the server's test in Referee::crossGoalLine) with its path
+// there within the posts (|y| <= 7.01 + ball_size; the server allows goal_post_radius 0.06).
+// nullopt when it stops, leaves the pitch elsewhere first or needs more than max_cycles. The
+// server's goal-post collisions are not modelled.
+// `vel` is the velocity of the next step, as in physics::BallState.
+std::optional<ShotOnGoal> predict_shot(const rcss::ServerParams& sp, const Vec2& pos,
+                                       const Vec2& vel, int max_cycles = 80);
+
+struct SaveOptions {
+  // Catch only where the server's catch probability is at least this (librcsc's
+  // min_catch_probability idea; the server itself has no such parameter).
+  double min_catch_probability = 0.9;
+  double catch_margin = 0.1;   // stay this far inside the catch radius (noise)
+  double kick_margin = 0.055;  // and inside the kickable area
+  double area_margin = 0.3;    // the ball must be this far inside the penalty area to catch
+  bool may_catch = true;       // false: the rules forbid it (catch_allowed), only kick away
+  double max_power = 100.0;
+};
+
+struct GoalieSave {
+  // Cycles from now: he moves (first, ...) in cycles 0..cycle-1 and sends the catch or kick in
+  // cycle `cycle`, when the server checks the ball at path[cycle] (Player::goalieCatch runs on
+  // the command, before the step).
+  int cycle = -1;
+  Vec2 target = Vec2::Zero(); // the ball's position at that cycle, on the shot path
+  bool catch_ball = false;    // a catch; false: only a kick-away (kickable area)
+  double catch_probability = 0.0;  // at the reached position, when catch_ball
+  physics::ReachMode mode = physics::ReachMode::kTurnThenDash;
+  physics::PlayerCommand first;    // this cycle's command of the plan (kNone when cycle is 0)
+};
+
+// The earliest cycle t < shot.cycle at which the goalie, moving with the reach model (turn then
+// dash first; omni-dash, then auto, when turning is too slow), ends within his catch radius of
+// the ball's position at t (or, failing that, within his kickable area). Ties at one cycle go
+// to the catch. nullopt when no cycle works.
+std::optional<GoalieSave> plan_save(const rcss::ServerParams& sp, const rcss::PlayerType& type,
+                                    const physics::PlayerState& goalie, const ShotOnGoal& shot,
+                                    const SaveOptions& opt = {});
+
+// Who kicked (or tackled) the ball; touches without a kick do not count (rcssserver CatchRef).
+enum class Kicker { kNone, kOpponent, kTeammate, kSelf };
+
+struct CatchSituation {
+  bool play_on = false;
+  Vec2 ball = Vec2::Zero();
+  int cycles_since_catch = 1000;  // since the last catch *attempt* (the ban starts with any)
+  Kicker last_kicker = Kicker::kNone;
+  Kicker kicker_before_last = Kicker::kNone;
+};
+
+// Whether a catch now is legal: play_on, the ball inside our penalty area by `margin`, the
+// catch ban over (cycles_since_catch >= catch_ban_cycle) and no back pass: the last kick by a
+// teammate, or by the goalie himself unless an opponent kicked just before (CatchRef::ballCaught).
+bool catch_allowed(const rcss::ServerParams& sp, const CatchSituation& s, double margin = 0.3);
+
+struct CatchChance {
+  double probability = 0.0;
+  double dir = 0.0;  // the catch command's direction (relative to the body) that achieves it
+};
+
+// The best the goalie can do with one `(catch dir)` from here over dir in
+// [min_catch_angle, max_catch_angle]; see catch_probability.
+CatchChance best_catch(const rcss::ServerParams& sp, const rcss::PlayerType& type,
+                       const Vec2& goalie_pos, double body_deg, const Vec2& ball);
+
+// The server's catch success probability (Player::goalieCatch, rcssserver 18/19), for the best
+// catch direction. With L = catchable_area_l, s = catchable_area_l_stretch,
+// l_max = L * s, l_min = L * (2 - s), w = catchable_area_w and (x, y) the ball relative to the
+// goalie rotated by -(body + dir): 0 unless 0 <= x <= l_max and |y| <= w/2; catch_probability
+// when x <= l_min; else catch_probability * (1 - (x - l_min) / (l_max - l_min)).
+double catch_probability(const rcss::ServerParams& sp, const rcss::PlayerType& type,
+                         const Vec2& goalie_pos, double body_deg, const Vec2& ball);
+
+// The largest distance at which a catch direction reaches probability `p`; 0 when the server's
+// catch_probability is below p.
+double catch_radius(const rcss::ServerParams& sp, const rcss::PlayerType& type, double p);
+
+}  // namespace parallax::tactics

@@ -1,0 +1,179 @@
+// The cycle's situation; see situation.h.
+#include "tactics/situation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tactics/goalie_geometry.h"
+#include "tactics/skill_bridge.h"
+
+namespace parallax::tactics {
+
+namespace {
+const Vec2 kOurGoal(-52.5, 0.0);
+constexpr int kGoalieUnum = 1;
+constexpr double kPressDistance = 1.0;  // the presser stands this far from the ball, goal-side
+constexpr double kCoverDistance = 6.0;  // the cover this far behind it
+constexpr int kMaxMarkAge = 30;
+constexpr double kDribbleSpeed = 0.7;   // m per cycle of an opponent dribbling at our goal
+constexpr double kRunSpeed = 1.0;       // m per cycle of ours running
+constexpr int kMaxPressLookahead = 30;
+}  // namespace
+
+double defence_line(const Vec2& ball, double deepest_runner_x, double formation_line_x) {
+  // The gap to the ball shrinks from 8 m far up the pitch to 3 m at our box: close to our goal
+  // there is no room to leave behind the line.
+  const double gap = std::clamp(3.0 + (ball.x() + 36.0) * 0.1, 3.0, 8.0);
+  double line = std::min(formation_line_x, ball.x() - gap);
+  line = std::min(line, deepest_runner_x - 1.0);
+  return std::clamp(line, -45.5, 0.0);
+}
+
+int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2* spot) {
+  const Vec2 run_to = posts_bisector_point(holder);
+  const Vec2 dir = (run_to - holder).norm() > 0.1 ? Vec2((run_to - holder).normalized()) : Vec2(-1.0, 0.0);
+  const double run_len = std::max(0.0, geom::dist(holder, run_to) - 6.0);
+  Vec2 p = holder;
+  int k = 0;
+  for (; k <= kMaxPressLookahead; ++k) {
+    p = blocking_point(holder + dir * std::min(run_len, kDribbleSpeed * k), kOurGoal, kPressDistance);
+    // One cycle to turn, then about a metre a cycle.
+    if (geom::dist(from, p) / kRunSpeed + 1.0 <= their_cycles + k) break;
+  }
+  if (spot) *spot = p;
+  return k;
+}
+
+PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles) {
+  struct Cand {
+    int k, unum;
+    Vec2 spot;
+  };
+  std::vector<Cand> c;
+  for (const auto& [unum, pos] : ours) {
+    Cand x{0, unum, holder};
+    x.k = press_lookahead(pos, holder, their_cycles, &x.spot);
+    c.push_back(x);
+  }
+  std::sort(c.begin(), c.end(), [](const Cand& a, const Cand& b) { return a.k != b.k ? a.k < b.k : a.unum < b.unum; });
+  PressPlan plan;
+  if (!c.empty()) {
+    plan.presser = c[0].unum;
+    plan.press_point = c[0].spot;
+    plan.cover_point = blocking_point(plan.press_point, kOurGoal, kCoverDistance - kPressDistance);
+  }
+  if (c.size() > 1) plan.cover = c[1].unum;
+  return plan;
+}
+
+const Assignment* my_mark(const Situation& s, int unum) {
+  for (const auto& a : s.marks)
+    if (a.marker_unum == unum) return &a;
+  return nullptr;
+}
+
+Situation build_situation(const world::WorldModel& wm, const Formation& formation) {
+  const auto& g = wm.game();
+  Situation s;
+  s.rows = intercept_players(wm);
+  s.table.update(g.server(), physics::BallState{wm.ball().pos, wm.ball().vel}, s.rows);
+  const auto& res = s.table.results();
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    const auto& r = s.rows[i];
+    if (!r.teammate || r.unum == kGoalieUnum) continue;
+    if (res[i].cycles >= 0 && (s.our_cycles < 0 || res[i].cycles < s.our_cycles)) s.our_cycles = res[i].cycles;
+  }
+  s.their_cycles = s.table.opponent_cycles();
+  s.they_win_ball = s.their_cycles >= 0 && (s.our_cycles < 0 || s.their_cycles < s.our_cycles);
+
+  const Vec2 ball = wm.ball().pos;
+  // Our positions as we know them (ourselves exactly, teammates from the world model, the long
+  // unseen at their formation spot), so that every teammate reasons from nearly the same picture.
+  std::vector<std::pair<int, Vec2>> field_players;
+  std::vector<Vec2> all_ours;
+  auto pos_of = [&](int unum) -> Vec2 {
+    if (unum == g.unum()) return wm.self().pos;
+    for (const auto& t : wm.teammates())
+      if (t.unum == unum && t.age <= 10) return t.pos;
+    return formation.position(unum, ball);
+  };
+  for (int u = 1; u <= 11; ++u) {
+    const Vec2 p = pos_of(u);
+    all_ours.push_back(p);
+    if (u != kGoalieUnum) field_players.push_back({u, p});
+  }
+
+  if (s.they_win_ball && s.table.fastest_opponent() >= 0) {
+    const auto& row = s.rows[static_cast<std::size_t>(s.table.fastest_opponent())];
+    const Vec2 at = res[static_cast<std::size_t>(s.table.fastest_opponent())].ball_pos;
+    s.holder = at;
+    double best = 1e18;
+    for (std::size_t i = 0; i < wm.opponents().size(); ++i) {
+      const double d = geom::dist(wm.opponents()[i].pos, row.state.pos);
+      if (d < best) {
+        best = d;
+        s.holder_index = static_cast<int>(i);
+      }
+    }
+    const PressPlan plan = plan_press(field_players, at, s.their_cycles);
+    s.presser = plan.presser;
+    s.press_point = plan.press_point;
+    s.cover = plan.cover;
+    s.cover_point = plan.cover_point;
+  }
+
+  // Marking: defenders and midfielders who neither press nor cover.
+  std::vector<Marker> markers;
+  std::vector<Vec2> others;
+  for (int u = 1; u <= 11; ++u) {
+    const Role role = formation.slot(u).role;
+    const bool marks = (role == Role::kDefender || role == Role::kMidfielder) && u != s.presser && u != s.cover;
+    if (marks)
+      markers.push_back({u, all_ours[static_cast<std::size_t>(u - 1)], formation.position(u, ball)});
+    else
+      others.push_back(all_ours[static_cast<std::size_t>(u - 1)]);
+  }
+  std::vector<MarkOpponent> opps;
+  for (const auto& o : wm.opponents()) {
+    MarkOpponent m;
+    m.pos = o.pos;
+    m.vel = o.vel;
+    m.pos_sigma = o.pos_sigma;
+    m.age = o.age;
+    m.unum = o.unum;
+    m.goalie = o.goalie;
+    opps.push_back(m);
+  }
+  MarkingOptions mo;
+  mo.max_age = kMaxMarkAge;
+  s.marks = assign_marks(markers, opps, ball, s.holder_index, others, mo);
+
+  // The defensive line: the back four's formation line, the ball, and attackers running behind.
+  double formation_line = 0.0;
+  int defenders = 0;
+  for (int u = 2; u <= 11; ++u)
+    if (formation.slot(u).role == Role::kDefender) {
+      formation_line += formation.position(u, ball).x();
+      ++defenders;
+    }
+  formation_line = defenders > 0 ? formation_line / defenders : -30.0;
+  double runner = 52.5;
+  for (const auto& o : wm.opponents()) {
+    if (o.age > 10 || o.goalie) continue;
+    // Running at our goal within a few metres of the line: he would be onside behind it.
+    const bool running = o.vel.x() < -0.3 && o.pos.x() < formation_line + 6.0;
+    if (running) runner = std::min(runner, o.pos.x());
+  }
+  s.defence_line_x = defence_line(ball, runner, formation_line);
+
+  // Offside line for our attackers: their second-last player, the ball, the half-way line.
+  std::vector<double> xs;
+  for (const auto& o : wm.opponents())
+    if (o.age < 20) xs.push_back(o.pos.x());
+  std::sort(xs.rbegin(), xs.rend());
+  const double second_last = xs.size() >= 2 ? xs[1] : 0.0;
+  s.offside_line_x = std::max({ball.x(), second_last, 0.0});
+  return s;
+}
+
+}  // namespace parallax::tactics

@@ -1,0 +1,64 @@
+// What every behaviour of one cycle needs, computed once per decision and passed on: the
+// intercept table, who wins the ball, the opponent on it and where he is pressed and covered,
+// which of us presses and covers, the marking assignment, our defensive line and the offside
+// line we must not pass. A pure function of the world model and the formation.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "physics/intercept.h"
+#include "tactics/formation.h"
+#include "tactics/marking.h"
+#include "world/world_model.h"
+
+namespace parallax::tactics {
+
+struct Situation {
+  physics::InterceptTable table;
+  std::vector<physics::InterceptPlayer> rows;  // the table's input; self first
+
+  int our_cycles = -1;    // fastest of our field players (the goalie aside) to the ball
+  int their_cycles = -1;  // fastest opponent
+  bool they_win_ball = false;  // an opponent gets the ball before any of our field players
+
+  // The opponent who has or wins the ball, where he gets it, and where we press and cover him.
+  std::optional<Vec2> holder;
+  int holder_index = -1;   // into wm.opponents()
+  Vec2 press_point = Vec2::Zero();
+  Vec2 cover_point = Vec2::Zero();
+  int presser = 0;  // our unum who presses the holder (0: nobody)
+  int cover = 0;    // our unum who covers behind the presser
+
+  std::vector<Assignment> marks;  // who of ours marks whom
+  double defence_line_x = -52.5;  // the x our back four keep when they defend
+  double offside_line_x = 52.5;   // our attackers stay behind this (their second-last, the ball)
+};
+
+// Builds the cycle's situation; `self_unum` only names our own row.
+Situation build_situation(const world::WorldModel& wm, const Formation& formation);
+
+// The x our back four hold: goal-side of the ball and of the deepest attacker they must keep in
+// front, never deeper than the goal area's front and never ahead of their formation line.
+double defence_line(const Vec2& ball, double deepest_attacker_x, double formation_line_x);
+
+struct PressPlan {
+  int presser = 0, cover = 0;
+  Vec2 press_point = Vec2::Zero(), cover_point = Vec2::Zero();
+};
+
+// The holder, with the ball at `holder` in `their_cycles`, is assumed to dribble at our goal (at
+// 0.7 m a cycle, along the post bisector, stopping 6 m short). For a player at `from`: the first
+// cycle k of that run at which he can stand a step goal-side of the holder before him, and that
+// spot. He goes there to stand in front of the dribble instead of chasing it.
+int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2* spot);
+
+// Who presses (the smallest lookahead, ties to the lower number, so every teammate computing it
+// from the same positions picks the same player) and who covers (the next), with their points:
+// the cover waits 5 m behind the press point on the way to our goal.
+PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles);
+
+// The assignment for this cycle from the world model's picture.
+const Assignment* my_mark(const Situation& s, int unum);
+
+}  // namespace parallax::tactics

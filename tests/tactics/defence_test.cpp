@@ -1,0 +1,81 @@
+// Defending without the ball in constructed situations: who presses and covers, the defensive
+// line, and where each task sends a player.
+#include "tactics/defence.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "tactics/goalie_geometry.h"
+
+namespace parallax::tactics {
+namespace {
+
+const Vec2 kOurGoal(-52.5, 0.0);
+
+TEST(PressPlan, GoalSidePlayerPressesInFrontOfTheDribbleTheSameForEveryOrder) {
+  const Vec2 holder(-20.0, 5.0);
+  // 4 is nearest but behind the holder (further from our goal); 3 is goal-side.
+  std::vector<std::pair<int, Vec2>> ours{{2, Vec2(-35.0, -10.0)}, {3, Vec2(-27.0, 4.0)},
+                                         {4, Vec2(-16.0, 5.5)}, {6, Vec2(-30.0, 12.0)}};
+  const PressPlan plan = plan_press(ours, holder, 2);
+  EXPECT_EQ(plan.presser, 3);
+  EXPECT_NE(plan.cover, 0);
+  EXPECT_NE(plan.cover, 3);
+  std::reverse(ours.begin(), ours.end());
+  const PressPlan again = plan_press(ours, holder, 2);
+  EXPECT_EQ(again.presser, plan.presser);
+  EXPECT_EQ(again.cover, plan.cover);
+  // The press point lies between the holder and our goal, and the cover behind it.
+  EXPECT_LT(plan.press_point.x(), holder.x());
+  EXPECT_LT(geom::dist(plan.press_point, kOurGoal), geom::dist(holder, kOurGoal));
+  EXPECT_LT(geom::dist(plan.cover_point, kOurGoal), geom::dist(plan.press_point, kOurGoal));
+  // A player chasing from behind meets the run later than one waiting in front of it.
+  EXPECT_GT(press_lookahead(Vec2(-16.0, 5.5), holder, 2, nullptr), press_lookahead(Vec2(-27.0, 4.0), holder, 2, nullptr));
+}
+
+TEST(DefenceLine, DropsWithTheBallAndForRunnersButNotIntoTheGoalArea) {
+  const double far_ball = defence_line(Vec2(20.0, 0.0), 52.5, -20.0);
+  const double near_ball = defence_line(Vec2(-30.0, 0.0), 52.5, -20.0);
+  EXPECT_DOUBLE_EQ(far_ball, -20.0);  // the formation line when the ball is far
+  EXPECT_LT(near_ball, -30.0);        // goal-side of the ball
+  EXPECT_LT(defence_line(Vec2(20.0, 0.0), -28.0, -20.0), -28.0);  // behind a runner
+  EXPECT_GE(defence_line(Vec2(-50.0, 0.0), -51.0, -20.0), -45.5);  // never in the goal area
+}
+
+Situation defending(const Vec2& holder) {
+  Situation s;
+  s.they_win_ball = true;
+  s.their_cycles = 2;
+  s.holder = holder;
+  s.press_point = blocking_point(holder, kOurGoal, 1.0);
+  s.cover_point = blocking_point(holder, kOurGoal, 6.0);
+  s.presser = 3;
+  s.cover = 6;
+  s.defence_line_x = -38.0;
+  Assignment a;
+  a.marker_unum = 2;
+  a.spot = Vec2(-49.0, 2.0);  // a mark spot inside our goal area
+  s.marks.push_back(a);
+  return s;
+}
+
+TEST(DefenceTarget, EachTaskItsPlace) {
+  const Vec2 holder(-30.0, 10.0);
+  const Situation s = defending(holder);
+  const DefenceTarget press = defence_target(s, 3, Role::kDefender, Vec2(-35, 5), holder, 6);
+  EXPECT_EQ(press.task, DefenceTask::kPress);
+  EXPECT_EQ(press.pos, s.press_point);
+  EXPECT_FALSE(press.take_ball);  // 6 cycles against his 2: block, do not chase
+  EXPECT_TRUE(defence_target(s, 3, Role::kDefender, Vec2(-35, 5), holder, 3).take_ball);
+  EXPECT_EQ(defence_target(s, 6, Role::kMidfielder, Vec2(-20, 0), holder, 9).task, DefenceTask::kCover);
+  const DefenceTarget mark = defence_target(s, 2, Role::kDefender, Vec2(-40, -5), holder, 9);
+  EXPECT_EQ(mark.task, DefenceTask::kMark);
+  EXPECT_FALSE(in_our_goal_area(mark.pos, 0.0));  // nobody but the goalie defends in there
+  const DefenceTarget line = defence_target(s, 4, Role::kDefender, Vec2(-30, -15), holder, 9);
+  EXPECT_EQ(line.task, DefenceTask::kLine);
+  EXPECT_DOUBLE_EQ(line.pos.x(), -38.0);
+}
+
+}  // namespace
+}  // namespace parallax::tactics

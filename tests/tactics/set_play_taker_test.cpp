@@ -1,0 +1,60 @@
+// The taker of our restart may kick again in the same sequence but, once he has dashed, must not
+// touch the ball before another player does (rcssserver's free-kick fault: FreeKickRef).
+#include <gtest/gtest.h>
+
+#include "support/server_messages.h"
+#include "tactics/team_decision.h"
+#include "world/world_model.h"
+
+namespace parallax::tactics {
+namespace {
+
+using test::make_see;
+using test::parse;
+using test::sb;
+
+bool has(const std::vector<rcss::Command>& cmds, rcss::CommandKind k) {
+  for (const auto& c : cmds)
+    if (c.kind == k) return true;
+  return false;
+}
+
+TEST(SetPlayTaker, NoTouchAfterADashUntilSomeoneElseTouches) {
+  const geom::Vec2 me(10.0, -5.0);
+  world::WorldModel wm("Parallax");
+  wm.on_message(parse("(init l 7 before_kick_off)"));
+  wm.on_message(parse("(hear 1 referee free_kick_l)"));
+  TeamDecision decision(Formation::default_formation());
+  int t = 1;
+  // Our free kick, the ball at his feet: after the wait he kicks.
+  bool kicked = false;
+  for (; t <= 40 && !kicked; ++t) {
+    wm.on_message(parse(sb(t)));
+    wm.on_message(parse(make_see(t, me, 0.0, me + geom::Vec2(0.6, 0.0))));
+    const auto cmds = decision.decide(wm);
+    wm.on_commands_sent(cmds);
+    kicked = has(cmds, rcss::CommandKind::kKick);
+  }
+  ASSERT_TRUE(kicked);
+  wm.on_message(parse("(hear " + std::to_string(t) + " referee play_on)"));
+  // The ball a little behind him: he moves away (and so dashes) without going for it.
+  bool dashed = false;
+  for (int k = 0; k < 8 && !dashed; ++k, ++t) {
+    wm.on_message(parse(sb(t)));
+    wm.on_message(parse(make_see(t, me, 0.0, me + geom::Vec2(-1.8, 0.0))));
+    const auto cmds = decision.decide(wm);
+    wm.on_commands_sent(cmds);
+    dashed = has(cmds, rcss::CommandKind::kDash);
+  }
+  ASSERT_TRUE(dashed);
+  // The ball rolls back to his feet: no kick, no tackle.
+  wm.on_message(parse(sb(t)));
+  wm.on_message(parse(make_see(t, me, 0.0, me + geom::Vec2(0.6, 0.0))));
+  ASSERT_TRUE(wm.ball_kickable());
+  const auto cmds = decision.decide(wm);
+  EXPECT_FALSE(has(cmds, rcss::CommandKind::kKick));
+  EXPECT_FALSE(has(cmds, rcss::CommandKind::kTackle));
+}
+
+}  // namespace
+}  // namespace parallax::tactics
