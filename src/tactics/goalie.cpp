@@ -55,12 +55,9 @@ Kicker ball_toucher(const world::WorldModel& wm) {
   const auto& g = wm.game();
   const Vec2 ball = wm.ball().pos;
   const double reach = g.self_type().kickable_area(g.server()) + 0.2;
+  // Ourselves we know from our own commands (the caller records our kicks), not from being near.
   Kicker who = Kicker::kNone;
   double best = reach;
-  if (geom::dist(wm.self().pos, ball) < best) {
-    best = geom::dist(wm.self().pos, ball);
-    who = Kicker::kSelf;
-  }
   for (const auto& t : wm.teammates())
     if (t.age <= 1 && geom::dist(t.pos, ball) < best) {
       best = geom::dist(t.pos, ball);
@@ -144,6 +141,7 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
   cs.ball = ball;
   cs.cycles_since_catch = static_cast<int>(std::min<long>(now - mem.last_catch_attempt, 1000));
   cs.last_kicker = mem.last_kicker;
+  cs.kicker_before_last = mem.kicker_before_last;
   const bool may_catch = catch_allowed(sp, cs, 0.3);
   if (may_catch && wm.ball().age <= 1) {
     const CatchChance c = best_catch(sp, type, self.pos, self.body, ball);

@@ -21,10 +21,12 @@ struct GoalieMemory {
   long last_move = -1000;           // after a catch: the move to a better spot
   long holding_since = -1;          // cycles_sensed when the current set play with the ball began
   Kicker last_kicker = Kicker::kNone;  // who last had the ball at his feet, as we saw it
+  Kicker kicker_before_last = Kicker::kNone;
 };
 
-// Who last had the ball within kicking distance, from this cycle's picture (kNone when nobody is
-// close): the back-pass rule needs to know whether a teammate kicked it to the goalie.
+// Who of the others last had the ball within kicking distance, from this cycle's picture (kNone
+// when nobody is close; never kSelf, which the caller knows from its own kicks): the back-pass
+// rule needs to know whether a teammate kicked it to the goalie.
 Kicker ball_toucher(const world::WorldModel& wm);
 
 // The goalie's command in play_on.

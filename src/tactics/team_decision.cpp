@@ -371,8 +371,9 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
   }
   situation_ = build_situation(wm, formation_);
   if (g.play_mode().kind != PlayModeKind::kPlayOn) {
-    goalie_mem_.last_kicker = Kicker::kNone;
-  } else if (const Kicker k = ball_toucher(wm); k != Kicker::kNone) {
+    goalie_mem_.last_kicker = goalie_mem_.kicker_before_last = Kicker::kNone;
+  } else if (const Kicker k = ball_toucher(wm); k != Kicker::kNone && k != goalie_mem_.last_kicker) {
+    goalie_mem_.kicker_before_last = goalie_mem_.last_kicker;
     goalie_mem_.last_kicker = k;
   }
   std::vector<rcss::Command> out;
@@ -381,6 +382,10 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
   // The taker lock (see play_on): set by a kick in our own restart, kept through more kicks,
   // marked by a dash, lifted when another player is at the ball or play stops again.
   const bool kick = body && (body->kind == rcss::CommandKind::kKick);
+  if (kick && goalie_mem_.last_kicker != Kicker::kSelf) {
+    goalie_mem_.kicker_before_last = goalie_mem_.last_kicker;
+    goalie_mem_.last_kicker = Kicker::kSelf;
+  }
   if (g.our_set_play() && kick) {
     taker_lock_ = true;
     taker_dashed_ = false;

@@ -58,3 +58,29 @@ TEST(SetPlayTaker, NoTouchAfterADashUntilSomeoneElseTouches) {
 
 }  // namespace
 }  // namespace parallax::tactics
+
+namespace parallax::tactics {
+namespace {
+
+// The goalie with the ball in reach inside our area in play_on catches it: being near the ball
+// himself is no back pass (only a teammate's kick, or his own, is).
+TEST(GoalieDecision, CatchesABallInReachInsideTheArea) {
+  const geom::Vec2 me(-48.0, 2.0);
+  world::WorldModel wm("Parallax");
+  wm.game().set_goalie(true);
+  wm.on_message(parse("(init l 1 play_on)"));
+  TeamDecision decision(Formation::default_formation());
+  std::vector<rcss::Command> cmds;
+  wm.on_message(parse(sb(1)));
+  wm.on_message(parse(make_see(1, me, 0.0, me + geom::Vec2(0.8, 0.2))));
+  cmds = decision.decide(wm);
+  EXPECT_TRUE(has(cmds, rcss::CommandKind::kCatch)) << cmds.front().text;
+  // The next cycles are within the catch ban: he does not try again (the ban starts with any try).
+  wm.on_commands_sent(cmds);
+  wm.on_message(parse(sb(2)));
+  wm.on_message(parse(make_see(2, me, 0.0, me + geom::Vec2(0.8, 0.2))));
+  EXPECT_FALSE(has(decision.decide(wm), rcss::CommandKind::kCatch));
+}
+
+}  // namespace
+}  // namespace parallax::tactics
