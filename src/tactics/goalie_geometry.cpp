@@ -163,10 +163,17 @@ std::optional<GoalieSave> plan_save(const rcss::ServerParams& sp, const rcss::Pl
   const double kick_r = type.kickable_area(sp) - opt.kick_margin;
   const int last = std::min(shot.cycle - 1, static_cast<int>(shot.path.size()) - 1);
   const double reach_r = std::max(catch_r, kick_r);
+  // Of the cycles he can make, the one nearest to where he stands: the least movement leaves the
+  // most room for error in the ball's estimated path (running at the ball's early positions means
+  // turning towards it and being wrong-footed when the estimate moves). A catch beats a kick-away.
+  std::optional<GoalieSave> best;
+  double best_move = 1e18;
   for (int t = 0; t <= last; ++t) {
     const Vec2 target = shot.path[static_cast<std::size_t>(t)];
+    const double move = geom::dist(goalie.pos, target);
     // Nobody covers more than player_speed_max per cycle.
-    if (geom::dist(goalie.pos, target) - reach_r > t * type.player_speed_max + 1e-6) continue;
+    if (move - reach_r > t * type.player_speed_max + 1e-6) continue;
+    std::optional<GoalieSave> here;
     const bool catchable = catch_r > 0.0 && ball_in_our_penalty_area(sp, target, opt.area_margin);
     if (catchable) {
       for (ReachMode mode : kModes) {
@@ -174,16 +181,28 @@ std::optional<GoalieSave> plan_save(const rcss::ServerParams& sp, const rcss::Pl
         if (geom::dist(sim.state.pos, target) > catch_r) continue;
         const double p = catch_probability(sp, type, sim.state.pos, sim.state.body, target);
         if (p < opt.min_catch_probability) continue;
-        return GoalieSave{t, target, true, p, mode, sim.first};
+        here = GoalieSave{t, target, true, p, mode, sim.first};
+        break;
       }
     }
-    for (ReachMode mode : kModes) {
-      const Simulated sim = follow(sp, type, goalie, target, mode, kick_r, opt.max_power, t);
-      if (geom::dist(sim.state.pos, target) <= kick_r)
-        return GoalieSave{t, target, false, 0.0, mode, sim.first};
+    if (!here) {
+      for (ReachMode mode : kModes) {
+        const Simulated sim = follow(sp, type, goalie, target, mode, kick_r, opt.max_power, t);
+        if (geom::dist(sim.state.pos, target) <= kick_r) {
+          here = GoalieSave{t, target, false, 0.0, mode, sim.first};
+          break;
+        }
+      }
+    }
+    if (!here) continue;
+    const bool better = !best || (here->catch_ball && !best->catch_ball) ||
+                        (here->catch_ball == best->catch_ball && move < best_move);
+    if (better) {
+      best = here;
+      best_move = move;
     }
   }
-  return std::nullopt;
+  return best;
 }
 
 bool catch_allowed(const rcss::ServerParams& sp, const CatchSituation& s, double margin) {

@@ -100,10 +100,11 @@ struct GoalieSave {
   physics::PlayerCommand first;    // this cycle's command of the plan (kNone when cycle is 0)
 };
 
-// The earliest cycle t < shot.cycle at which the goalie, moving with the reach model (turn then
-// dash first; omni-dash, then auto, when turning is too slow), ends within his catch radius of
-// the ball's position at t (or, failing that, within his kickable area). Ties at one cycle go
-// to the catch. nullopt when no cycle works.
+// Of the cycles t < shot.cycle at which the goalie, moving with the reach model (turn then dash
+// first; omni-dash, then auto, when turning is too slow), ends within his catch radius of the
+// ball's position at t (or, failing that, within his kickable area), the one whose ball
+// position is nearest to him now (the least movement, the most room for error in the estimated
+// path); a catch beats a kick-away. nullopt when no cycle works.
 std::optional<GoalieSave> plan_save(const rcss::ServerParams& sp, const rcss::PlayerType& type,
                                     const physics::PlayerState& goalie, const ShotOnGoal& shot,
                                     const SaveOptions& opt = {});

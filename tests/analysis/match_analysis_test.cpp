@@ -37,6 +37,12 @@ class LogBuilder {
     ++players_[{side, unum}].kicks;
     ball_vel_ = vel / 0.94;  // the show's velocity is after one decay
   }
+  // `side unum` comes to the ball, kicks it to leave at `vel`, then `steps` steps pass.
+  void touch(char side, int unum, Vec2 vel, int steps) {
+    put(side, unum, ball());
+    kick(side, unum, vel);
+    step(steps);
+  }
   void tackle(char side, int unum, bool success, Vec2 vel) {
     auto& p = players_[{side, unum}];
     ++p.tackles;
@@ -119,12 +125,8 @@ class LogBuilder {
 TEST(MatchAnalysis, CompletedPassToATeammate) {
   LogBuilder b;
   b.step(3);
-  b.put('l', 6, b.ball());
-  b.kick('l', 6, Vec2(2.0, 0.0));
-  b.step(8);
-  b.put('l', 8, b.ball());
-  b.kick('l', 8, Vec2(0.5, 0.0));
-  b.step(5);
+  b.touch('l', 6, Vec2(2.0, 0.0), 8);
+  b.touch('l', 8, Vec2(0.5, 0.0), 5);
   const MatchAnalysis m = b.analyse_it("completed");
   ASSERT_EQ(m.passes.size(), 1u);
   EXPECT_EQ(m.passes[0].result, PassResult::kCompleted);
@@ -145,15 +147,11 @@ TEST(MatchAnalysis, CompletedPassToATeammate) {
 TEST(MatchAnalysis, InterceptedPassAndSlowLoss) {
   LogBuilder b;
   b.step(2);
-  b.put('l', 6, b.ball());
-  b.kick('l', 6, Vec2(2.5, 0.0));
-  b.step(6);
+  b.touch('l', 6, Vec2(2.5, 0.0), 6);
   b.put('r', 4, b.ball());
   b.kick('r', 4, Vec2(-0.6, 0.0));  // a slow touch: not a pass
   b.step(3);
-  b.put('l', 7, b.ball());
-  b.kick('l', 7, Vec2(0.0, 1.0));
-  b.step(3);
+  b.touch('l', 7, Vec2(0.0, 1.0), 3);
   const MatchAnalysis m = b.analyse_it("intercepted");
   ASSERT_EQ(m.passes.size(), 1u);
   EXPECT_EQ(m.passes[0].result, PassResult::kIntercepted);
@@ -166,9 +164,7 @@ TEST(MatchAnalysis, InterceptedPassAndSlowLoss) {
 TEST(MatchAnalysis, PassThatGoesOut) {
   LogBuilder b;
   b.step(2);
-  b.put('l', 3, b.ball());
-  b.kick('l', 3, Vec2(0.0, 2.8));
-  b.step(15);
+  b.touch('l', 3, Vec2(0.0, 2.8), 15);
   b.mode("kick_in_r");
   b.place_ball(Vec2(b.ball().x(), 34.0));
   b.step(5);
@@ -188,12 +184,8 @@ TEST(MatchAnalysis, DribbleEndingInAPass) {
     b.kick('l', 9, Vec2(0.8, 0.0));
     b.step(2);
   }
-  b.put('l', 9, b.ball());
-  b.kick('l', 9, Vec2(0.0, 2.0));
-  b.step(6);
-  b.put('l', 10, b.ball());
-  b.kick('l', 10, Vec2(0.3, 0.0));
-  b.step(2);
+  b.touch('l', 9, Vec2(0.0, 2.0), 6);
+  b.touch('l', 10, Vec2(0.3, 0.0), 2);
   const MatchAnalysis m = b.analyse_it("dribble");
   ASSERT_EQ(m.dribbles.size(), 1u);
   EXPECT_EQ(m.dribbles[0].unum, 9);
@@ -209,9 +201,7 @@ TEST(MatchAnalysis, ShotSavedByTheGoalie) {
   LogBuilder b;
   b.place_ball(Vec2(35.0, 2.0));
   b.step(2);
-  b.put('l', 9, b.ball());
-  b.kick('l', 9, Vec2(2.7, 0.1));
-  b.step(5);
+  b.touch('l', 9, Vec2(2.7, 0.1), 5);
   b.put('r', 1, b.ball());
   b.catch_ball('r', 1);
   b.step(1);
@@ -246,12 +236,8 @@ TEST(MatchAnalysis, GoalAndItsTouchChain) {
   LogBuilder b;
   b.place_ball(Vec2(-20.0, 0.0));
   b.step(2);
-  b.put('r', 6, b.ball());
-  b.kick('r', 6, Vec2(-1.5, 0.8));
-  b.step(7);
-  b.put('r', 9, b.ball());
-  b.kick('r', 9, Vec2(-0.6, 0.0));
-  b.step(2);
+  b.touch('r', 6, Vec2(-1.5, 0.8), 7);
+  b.touch('r', 9, Vec2(-0.6, 0.0), 2);
   b.put('r', 9, b.ball());
   const Vec2 shot_from = b.ball();
   const Vec2 to_goal = (Vec2(-52.5, 1.0) - shot_from).normalized();
@@ -286,9 +272,7 @@ TEST(MatchAnalysis, GoalAndItsTouchChain) {
 TEST(MatchAnalysis, OffsidePass) {
   LogBuilder b;
   b.step(2);
-  b.put('l', 4, b.ball());
-  b.kick('l', 4, Vec2(2.5, 0.0));
-  b.step(6);
+  b.touch('l', 4, Vec2(2.5, 0.0), 6);
   b.put('l', 11, b.ball());
   b.kick('l', 11, Vec2(0.5, 0.0));  // the offside player's touch: called at once
   b.mode("offside_l");
@@ -365,12 +349,8 @@ TEST(MatchReport, MeanAndIntervalOverMatches) {
 TEST(MatchReport, JsonHasTheDocumentedFields) {
   LogBuilder b;
   b.step(2);
-  b.put('l', 6, b.ball());
-  b.kick('l', 6, Vec2(2.0, 0.0));
-  b.step(8);
-  b.put('l', 8, b.ball());
-  b.kick('l', 8, Vec2(0.5, 0.0));
-  b.step(3);
+  b.touch('l', 6, Vec2(2.0, 0.0), 8);
+  b.touch('l', 8, Vec2(0.5, 0.0), 3);
   const auto m = b.analyse_it("json");
   const auto j = report_json({m, m}, "Left");
   ASSERT_EQ(j["matches"].size(), 2u);

@@ -83,6 +83,21 @@ TEST(GoalieSave, NearThePathHeMeetsTheBallOnIt) {
   EXPECT_EQ(at_feet->first.action, physics::BodyAction::kNone);
 }
 
+// A goalie standing across the goal steps sideways onto a shot at the far side: the plan meets
+// the ball near his own line with a dash, not by turning towards the ball's early positions.
+TEST(GoalieSave, SidewaysGoalieMeetsTheShotNearHisLineWithoutTurning) {
+  const rcss::PlayerType type = rcss::default_player_type(kSp);
+  const Vec2 from(-40.3, 0.66);
+  const auto shot = predict_shot(kSp, from, (Vec2(-52.5, 4.5) - from).normalized() * 2.9);
+  ASSERT_TRUE(shot.has_value());
+  const PlayerState g = goalie_at(Vec2(-49.5, 0.3), 90.0);
+  const auto save = plan_save(kSp, type, g, *shot);
+  ASSERT_TRUE(save.has_value());
+  EXPECT_TRUE(save->catch_ball);
+  EXPECT_LT(std::fabs(save->target.x() - g.pos.x()), 1.5);  // the path where it passes him
+  EXPECT_EQ(save->first.action, physics::BodyAction::kDash);
+}
+
 TEST(GoalieSave, KickAwayOnlyWhenCatchingIsNotAllowed) {
   const rcss::PlayerType type = rcss::default_player_type(kSp);
   const auto shot = predict_shot(kSp, Vec2(-36, 8), Vec2(-2.5, -0.9));
