@@ -150,8 +150,10 @@ Simulated follow(const rcss::ServerParams& sp, const rcss::PlayerType& type, con
   return out;
 }
 
-constexpr std::array<ReachMode, 3> kModes = {ReachMode::kTurnThenDash, ReachMode::kOmniDash,
-                                             ReachMode::kAuto};
+// Moves that need no turn first: a shot changes its estimated path from cycle to cycle, and a
+// plan that starts with a turn is re-made before it dashes. Turning is the last resort.
+constexpr std::array<ReachMode, 3> kModes = {ReachMode::kOmniDash, ReachMode::kAuto,
+                                             ReachMode::kTurnThenDash};
 
 }  // namespace
 

@@ -100,8 +100,8 @@ struct GoalieSave {
   physics::PlayerCommand first;    // this cycle's command of the plan (kNone when cycle is 0)
 };
 
-// Of the cycles t < shot.cycle at which the goalie, moving with the reach model (turn then dash
-// first; omni-dash, then auto, when turning is too slow), ends within his catch radius of the
+// Of the cycles t < shot.cycle at which the goalie, moving with the reach model (omni-dash first,
+// then auto, turn-then-dash last: a plan that starts with a turn is re-made before it dashes), ends within his catch radius of the
 // ball's position at t (or, failing that, within his kickable area), the one whose ball
 // position is nearest to him now (the least movement, the most room for error in the estimated
 // path); a catch beats a kick-away. nullopt when no cycle works.
