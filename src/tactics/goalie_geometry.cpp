@@ -246,22 +246,28 @@ CatchChance best_catch(const rcss::ServerParams& sp, const rcss::PlayerType& typ
   const double d = rel.norm();
   if (d < 1e-9) return {probability_at(sp, area, 0.0), 0.0};
   // e = (ball direction) - (body + dir) is the ball's angle off the catch direction; the ball is
-  // inside the width when d |sin e| <= w/2 (and in front when |e| <= 90), and the largest
-  // feasible |e| gives the smallest x = d cos e, hence the highest probability.
+  // inside the width when d |sin e| <= w/2 (and in front when |e| <= 90), and x = d cos e along
+  // it. The probability is highest once x <= l_min, so aim as straight at the ball as that allows
+  // (|e| = acos(l_min / d), 0 when the ball is within l_min): our estimate of the ball and of our
+  // body has errors, and a ball aimed at the edge of the width is lost by a few centimetres.
   const double a = geom::angle_diff_deg(geom::dir_deg(rel), body_deg);
   const double e_lim =
       (area.half_w >= d ? 90.0 : std::asin(area.half_w / d) * kRad2Deg) * (1.0 - 1e-9);
+  const double e_need = d <= area.l_min ? 0.0 : std::acos(area.l_min / d) * kRad2Deg;
   CatchChance best;
-  double best_x = 1e18;
+  double best_x = 1e18, best_e = 1e18;
   for (double wrap : {-360.0, 0.0, 360.0}) {
     const double lo = std::max(a - sp.max_catch_angle + wrap, -e_lim);
     const double hi = std::min(a - sp.min_catch_angle + wrap, e_lim);
     if (lo > hi) continue;
-    const double e = std::fabs(lo) >= std::fabs(hi) ? lo : hi;
-    const double x = d * std::cos(e * kDeg2Rad);
-    if (x < best_x) {
-      best_x = x;
-      best.dir = geom::normalize_deg(a + wrap - e);
+    for (double want : {e_need, -e_need}) {
+      const double e = std::clamp(want, lo, hi);
+      const double x = std::max(d * std::cos(e * kDeg2Rad), area.l_min);  // flat up to l_min
+      if (x < best_x - 1e-12 || (x <= best_x + 1e-12 && std::fabs(e) < best_e)) {
+        best_x = x;
+        best_e = std::fabs(e);
+        best.dir = geom::normalize_deg(a + wrap - e);
+      }
     }
   }
   if (best_x > 1e17) return {};

@@ -251,3 +251,28 @@ TEST(GoalieBlocking, PointLiesBetweenHolderAndGoal) {
 
 }  // namespace
 }  // namespace parallax::tactics
+
+namespace parallax::tactics {
+namespace {
+
+// Within the reliable length the catch aims straight at the ball: the ball then lies in the
+// middle of the catch rectangle, not at its edge where a few centimetres of error lose it
+// (seen in a match: the edge choice missed a ball 1.14 m away).
+TEST(GoalieCatch, AimsAtTheBallWhenItIsWithinTheReliableLength) {
+  const rcss::ServerParams sp;
+  const rcss::PlayerType type = rcss::default_player_type(sp);
+  const Vec2 goalie(-49.42, -1.40), ball(-49.74, -2.49);
+  const double body = -83.0;
+  const CatchChance c = best_catch(sp, type, goalie, body, ball);
+  EXPECT_DOUBLE_EQ(c.probability, sp.catch_probability);
+  const double to_ball = geom::angle_diff_deg(geom::dir_deg(ball - goalie), body);
+  EXPECT_NEAR(c.dir, to_ball, 0.5);
+  // In the catch frame the ball lies near the middle of the 1 m wide rectangle.
+  const Vec2 rel = ball - goalie;
+  const double a = (body + c.dir) * geom::kDeg2Rad;
+  const double lateral = -rel.x() * std::sin(a) + rel.y() * std::cos(a);
+  EXPECT_LT(std::fabs(lateral), 0.1);
+}
+
+}  // namespace
+}  // namespace parallax::tactics
