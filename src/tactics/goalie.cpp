@@ -202,7 +202,11 @@ rcss::Command goalie_guard(const world::WorldModel& wm) {
   const Vec2 ball = wm.ball().pos;
   GuardOptions go;
   go.max_depth = kMaxGuardDepth;
-  const Vec2 guard = goalie_guard_point(ball, go);
+  // Near enough to shoot: the spot with the best worst-case margin over the goal mouth; far:
+  // on the posts' bisector.
+  const Vec2 guard = geom::dist(ball, Vec2(-52.5, 0.0)) <= MinimaxGuardOptions{}.max_ball_dist
+                         ? minimax_guard_point(ball)
+                         : goalie_guard_point(ball, go);
   const bool urgent = geom::dist(ball, Vec2(-52.5, 0.0)) < kUrgentDistance;
   const double power = dash_power(wm, urgent ? 100.0 : 60.0, urgent);
   return goalie_move(wm, guard, urgent ? 0.4 : 1.0, power);

@@ -95,6 +95,56 @@ Vec2 goalie_guard_point(const Vec2& ball, const GuardOptions& opt) {
   return p;
 }
 
+int goalie_lateral_cycles(double lateral) {
+  if (lateral <= 0.0) return 0;
+  double pos = 0.0, vel = 0.0;
+  for (int k = 1; k < 60; ++k) {
+    vel = vel * 0.4 + 0.6;  // player_decay 0.4, dash 100 x dash_power_rate 0.006
+    pos += vel;
+    if (pos >= lateral) return k + 1;  // one cycle to see the kick
+  }
+  return 60;
+}
+
+Vec2 minimax_guard_point(const Vec2& ball, const MinimaxGuardOptions& opt) {
+  const Vec2 goal(kGoalLineX, 0.0);
+  if (geom::dist(ball, goal) > opt.max_ball_dist || ball.x() <= opt.min_x + 0.5)
+    return goalie_guard_point(ball);
+  // Cycles a ball from `ball` needs to travel `len` m at the fastest shot; 99 when it cannot.
+  auto ball_cycles = [&](double len) {
+    const double f = 1.0 - len * (1.0 - opt.decay) / opt.shot_speed;
+    if (f <= 0.0) return 99.0;
+    return std::log(f) / std::log(opt.decay);
+  };
+  constexpr int kTargets = 15;
+  const double bisector_y = goalie_guard_point(ball).y();
+  Vec2 best = goalie_guard_point(ball);
+  double best_margin = -1e9, best_tie = 1e9;
+  for (double x = opt.min_x; x <= opt.max_x + 1e-9; x += 0.5) {
+    if (x >= ball.x() - 1.5) break;
+    const double along = (ball.x() - x) / (ball.x() - kGoalLineX);  // share of each shot's path
+    for (double y = -kGoalHalfWidth; y <= kGoalHalfWidth + 1e-9; y += 0.25) {
+      double worst = 1e9;
+      for (int i = 0; i < kTargets; ++i) {
+        const double ty = -kGoalHalfWidth + 0.3 + (2.0 * kGoalHalfWidth - 0.6) * i / (kTargets - 1);
+        const Vec2 target(kGoalLineX, ty);
+        const Vec2 cross = ball + (target - ball) * along;  // where the shot passes his x
+        const double t_ball = ball_cycles(geom::dist(ball, cross));
+        const double need = std::fabs(cross.y() - y) - opt.reach;
+        worst = std::min(worst, t_ball - goalie_lateral_cycles(need));
+      }
+      // Ties (several spots equally good): the one nearer the posts' bisector, and deeper.
+      const double tie = std::fabs(y - bisector_y) * 0.01 + (x - opt.min_x) * 0.001;
+      if (worst > best_margin + 1e-9 || (worst > best_margin - 1e-9 && tie < best_tie)) {
+        best_margin = worst;
+        best_tie = tie;
+        best = Vec2(x, y);
+      }
+    }
+  }
+  return best;
+}
+
 Vec2 blocking_point(const Vec2& holder, const Vec2& goal, double distance) {
   const Vec2 d = goal - holder;
   const double len = d.norm();

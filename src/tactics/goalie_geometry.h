@@ -57,6 +57,27 @@ struct GuardOptions {
 // slid along the bisector when that costs at most 1 m of extra depth, else clamped.
 Vec2 goalie_guard_point(const Vec2& ball, const GuardOptions& opt = {});
 
+struct MinimaxGuardOptions {
+  double shot_speed = 3.0;      // the fastest shot (ball_speed_max)
+  double decay = 0.94;          // ball_decay
+  double reach = 1.1;           // catch radius less a margin
+  double min_x = -51.5, max_x = -48.5;  // the band of depths tried
+  double max_ball_dist = 30.0;  // farther away a shot is no threat: goalie_guard_point instead
+};
+
+// Cycles a goalie at rest, body across the goal, needs to move `lateral` m along the line (one
+// cycle to see the kick, then full dashes: 0.6, 1.44, 2.38, 3.35, ... m).
+int goalie_lateral_cycles(double lateral);
+
+// The goalie's spot when the ball is near enough to shoot: the point of the band
+// min_x <= x <= max_x that maximises the worst margin over shots at every point of the goal
+// mouth, the margin being the cycles the ball needs to cross his x minus the cycles he needs to
+// get within reach of where it crosses (goalie_lateral_cycles). A shot at the near post arrives
+// soonest, so he stands nearer the near post than the bisector of the posts would put him; a
+// closer ball brings him out (the angle narrows) only as far as the far post stays reachable.
+// Beyond max_ball_dist: goalie_guard_point.
+Vec2 minimax_guard_point(const Vec2& ball, const MinimaxGuardOptions& opt = {});
+
 // A point on the segment from the ball holder to `goal` (our goal centre, or
 // posts_bisector_point(holder)) at `distance` m from the holder (clamped to the segment), kept
 // out of our goal area for a field player.

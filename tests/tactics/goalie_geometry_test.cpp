@@ -276,3 +276,25 @@ TEST(GoalieCatch, AimsAtTheBallWhenItIsWithinTheReliableLength) {
 
 }  // namespace
 }  // namespace parallax::tactics
+
+namespace parallax::tactics {
+namespace {
+
+TEST(GoalieGuard, MinimaxSpotFavoursTheNearPostForAWideBall) {
+  EXPECT_EQ(goalie_lateral_cycles(0.0), 0);
+  EXPECT_EQ(goalie_lateral_cycles(0.6), 2);
+  EXPECT_EQ(goalie_lateral_cycles(2.0), 4);
+  const Vec2 wide(-46.5, -11.4);
+  const Vec2 m = minimax_guard_point(wide);
+  const Vec2 b = goalie_guard_point(wide);
+  EXPECT_LT(m.y(), b.y());  // nearer the near post (y = -7.01) than the bisector
+  EXPECT_GE(m.x(), -51.5);
+  EXPECT_LE(m.x(), -48.5);
+  // A central ball: the centre of the goal.
+  EXPECT_NEAR(minimax_guard_point(Vec2(-38.0, 0.0)).y(), 0.0, 0.3);
+  // Far away: the bisector rule.
+  EXPECT_EQ(minimax_guard_point(Vec2(0.0, 10.0)), goalie_guard_point(Vec2(0.0, 10.0)));
+}
+
+}  // namespace
+}  // namespace parallax::tactics
