@@ -357,12 +357,13 @@ out="$(cd "$out" && pwd)"
 [ -n "$csv" ] || csv="$out/results.csv"
 
 if [ -z "$bin_dir" ]; then
+  # The checkout's own build, brought up to date (an incremental build is quick when nothing
+  # changed; stale binaries would measure old code).
   bin_dir="$root/build"
-  if [ ! -x "$bin_dir/parallax_player" ] || [ ! -x "$bin_dir/parallax_coach" ]; then
-    echo "batch.sh: building Parallax into $bin_dir" >&2
-    cmake -S "$root" -B "$bin_dir" -DCMAKE_BUILD_TYPE=Release >&2
-    cmake --build "$bin_dir" -j"$(nproc)" --target parallax_player parallax_coach >&2
-  fi
+  "$root/scripts/install_deps.sh" >&2
+  echo "batch.sh: building Parallax into $bin_dir" >&2
+  cmake -S "$root" -B "$bin_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$bin_dir" -j"$(nproc)" --target parallax_player parallax_coach >/dev/null
 fi
 bin_dir="$(cd "$bin_dir" && pwd)"
 

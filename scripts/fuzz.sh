@@ -13,7 +13,7 @@ build="${PARALLAX_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 data="${PARALLAX_SHARED_DATA:-$root/../shared/data}"
 jobs="${PARALLAX_FUZZ_JOBS:-1}"
 
-command -v clang++ >/dev/null || "$root/scripts/install_deps.sh"
+"$root/scripts/install_deps.sh"  # quick when everything is there
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DPARALLAX_FUZZ=ON -DPARALLAX_TESTS=OFF -DPARALLAX_BENCH=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target parallax_parser_fuzz

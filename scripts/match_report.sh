@@ -31,6 +31,7 @@ if [[ -n "$plots" && -s "$json" ]]; then
   # python, which may not be the first python3 on PATH.
   py=/usr/bin/python3
   [[ -x "$py" ]] || py=python3
+  "$py" -c 'import matplotlib' 2>/dev/null || "$root/scripts/install_deps.sh" >&2
   "$py" "$root/scripts/match_plots.py" "$json" "$plots" ${team:+--team "$team"} || status=1
 fi
 [[ -z "$tmp" ]] || rm -f "$tmp"
