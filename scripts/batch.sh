@@ -350,7 +350,7 @@ if [ -z "$server" ]; then
 fi
 [ -x "$server" ] || { echo "batch.sh: '$server' is not executable" >&2; exit 2; }
 server="$(cd "$(dirname "$server")" && pwd)/$(basename "$server")"
-command -v parallel >/dev/null || { echo "batch.sh: GNU parallel is missing (apt-get install parallel, or scripts/install_deps.sh)" >&2; exit 2; }
+command -v parallel >/dev/null || "$root/scripts/install_deps.sh" >&2
 [ -n "$out" ] || out="$root/batch-out/$(date +%Y%m%d-%H%M%S)"
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
