@@ -282,10 +282,13 @@ class Analyser {
     for (const auto& t : run.touches) kicks += t.kind == TouchKind::kKick;
     const bool dribble = kicks >= 2 && geom::dist(run.touches.front().pos, last.pos) >= kDribbleLength;
 
-    if (last.kind == TouchKind::kKick) {
-      const double decay = log_.server.ball_decay;
-      const auto cross = free_path_crossing_y(last.pos_after, last.vel_after, decay, sign * kPitchHalfLength);
-      if (cross && std::fabs(*cross) <= kGoalHalfWidth + kShotWideMargin) {
+    const double decay = log_.server.ball_decay;
+    const auto cross = last.kind == TouchKind::kCatch
+                           ? std::nullopt
+                           : free_path_crossing_y(last.pos_after, last.vel_after, decay, sign * kPitchHalfLength);
+    const bool shot = cross && std::fabs(*cross) <= kGoalHalfWidth + kShotWideMargin;
+    if (shot || last.kind == TouchKind::kKick) {
+      if (shot) {
         Shot s;
         s.time = last.time;
         s.side = run.side;

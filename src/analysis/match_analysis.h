@@ -9,7 +9,7 @@
 //   without CATCH_FAULT). The ball was touched where it stood in the previous show.
 // - A run is the touches of one player with nobody else touching in between. A run ends when
 //   another player touches the ball or play stops (ball out, goal, offside, foul, ...).
-// - Its last kick is a shot when the ball, left alone (decaying as the server moves it), crosses
+// - Its last kick (or tackle) is a shot when the ball, left alone (decaying as the server moves it), crosses
 //   the goal line it attacks within kShotWideMargin of a post; on target within the posts.
 //   Otherwise it is a pass when the next touch is a teammate's (completed) or when the ball left
 //   at kPassSpeed or faster (intercepted by an opponent, out, offside). A slower last kick taken by

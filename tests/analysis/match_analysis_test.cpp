@@ -269,6 +269,24 @@ TEST(MatchAnalysis, GoalAndItsTouchChain) {
   EXPECT_FALSE(wrong.analyse_it("goal_wrong").warnings.empty());
 }
 
+TEST(MatchAnalysis, TackleIntoTheGoalIsAShot) {
+  LogBuilder b;
+  b.place_ball(Vec2(44.0, 3.0));
+  b.step(2);
+  b.put('l', 11, b.ball());
+  b.tackle('l', 11, true, (Vec2(52.5, 1.0) - b.ball()).normalized() * 2.5);
+  b.step(6);
+  ASSERT_GT(b.ball().x(), 52.5);
+  b.mode("goal_l");
+  b.score(1, 0);
+  b.step(2);
+  const MatchAnalysis m = b.analyse_it("tackle_goal");
+  ASSERT_EQ(m.shots.size(), 1u);
+  EXPECT_EQ(m.shots[0].result, ShotResult::kGoal);
+  EXPECT_EQ(m.left.shots_scored, 1);
+  EXPECT_EQ(m.left.goals, 1);
+}
+
 TEST(MatchAnalysis, OffsidePass) {
   LogBuilder b;
   b.step(2);
