@@ -84,3 +84,4 @@ TEST(GoalieDecision, CatchesABallInReachInsideTheArea) {
 
 }  // namespace
 }  // namespace parallax::tactics
+
