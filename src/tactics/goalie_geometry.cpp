@@ -95,15 +95,28 @@ Vec2 goalie_guard_point(const Vec2& ball, const GuardOptions& opt) {
   return p;
 }
 
+namespace {
+// Distance covered after k cycles of full dashes from rest (player_decay 0.4, dash 100 x
+// dash_power_rate 0.006): 0.6, 1.44, 2.38, 3.35, ... m.
+struct LateralTable {
+  std::array<double, 40> covered{};
+  LateralTable() {
+    double pos = 0.0, vel = 0.0;
+    for (double& c : covered) {
+      vel = vel * 0.4 + 0.6;
+      pos += vel;
+      c = pos;
+    }
+  }
+};
+const LateralTable kLateral;
+}  // namespace
+
 int goalie_lateral_cycles(double lateral) {
   if (lateral <= 0.0) return 0;
-  double pos = 0.0, vel = 0.0;
-  for (int k = 1; k < 60; ++k) {
-    vel = vel * 0.4 + 0.6;  // player_decay 0.4, dash 100 x dash_power_rate 0.006
-    pos += vel;
-    if (pos >= lateral) return k + 1;  // one cycle to see the kick
-  }
-  return 60;
+  for (std::size_t k = 0; k < kLateral.covered.size(); ++k)
+    if (kLateral.covered[k] >= lateral) return static_cast<int>(k) + 2;  // a cycle to see the kick
+  return static_cast<int>(kLateral.covered.size()) + 1;
 }
 
 Vec2 minimax_guard_point(const Vec2& ball, const MinimaxGuardOptions& opt) {
@@ -111,27 +124,32 @@ Vec2 minimax_guard_point(const Vec2& ball, const MinimaxGuardOptions& opt) {
   if (geom::dist(ball, goal) > opt.max_ball_dist || ball.x() <= opt.min_x + 0.5)
     return goalie_guard_point(ball);
   // Cycles a ball from `ball` needs to travel `len` m at the fastest shot; 99 when it cannot.
+  const double log_decay = std::log(opt.decay);
   auto ball_cycles = [&](double len) {
     const double f = 1.0 - len * (1.0 - opt.decay) / opt.shot_speed;
     if (f <= 0.0) return 99.0;
-    return std::log(f) / std::log(opt.decay);
+    return std::log(f) / log_decay;
   };
   constexpr int kTargets = 15;
   const double bisector_y = goalie_guard_point(ball).y();
   Vec2 best = goalie_guard_point(ball);
   double best_margin = -1e9, best_tie = 1e9;
+  std::array<double, kTargets> cross_y{}, t_ball{};
   for (double x = opt.min_x; x <= opt.max_x + 1e-9; x += 0.5) {
     if (x >= ball.x() - 1.5) break;
-    const double along = (ball.x() - x) / (ball.x() - kGoalLineX);  // share of each shot's path
+    // Where each shot passes his x and when: the same for every y he might stand at.
+    const double along = (ball.x() - x) / (ball.x() - kGoalLineX);
+    for (int i = 0; i < kTargets; ++i) {
+      const double ty = -kGoalHalfWidth + 0.3 + (2.0 * kGoalHalfWidth - 0.6) * i / (kTargets - 1);
+      const Vec2 cross = ball + (Vec2(kGoalLineX, ty) - ball) * along;
+      cross_y[static_cast<std::size_t>(i)] = cross.y();
+      t_ball[static_cast<std::size_t>(i)] = ball_cycles(geom::dist(ball, cross));
+    }
     for (double y = -kGoalHalfWidth; y <= kGoalHalfWidth + 1e-9; y += 0.25) {
       double worst = 1e9;
       for (int i = 0; i < kTargets; ++i) {
-        const double ty = -kGoalHalfWidth + 0.3 + (2.0 * kGoalHalfWidth - 0.6) * i / (kTargets - 1);
-        const Vec2 target(kGoalLineX, ty);
-        const Vec2 cross = ball + (target - ball) * along;  // where the shot passes his x
-        const double t_ball = ball_cycles(geom::dist(ball, cross));
-        const double need = std::fabs(cross.y() - y) - opt.reach;
-        worst = std::min(worst, t_ball - goalie_lateral_cycles(need));
+        const auto k = static_cast<std::size_t>(i);
+        worst = std::min(worst, t_ball[k] - goalie_lateral_cycles(std::fabs(cross_y[k] - y) - opt.reach));
       }
       // Ties (several spots equally good): the one nearer the posts' bisector, and deeper.
       const double tie = std::fabs(y - bisector_y) * 0.01 + (x - opt.min_x) * 0.001;
