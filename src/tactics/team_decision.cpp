@@ -177,9 +177,7 @@ std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm, 
     return kick_to(wm, wing, 3.0);
   }
   if (best && (set_play || nearest_opp < 6.0 || best->x() > self.pos.x() + 5.0)) {
-    const double d = geom::dist(*best, ball);
-    const double decay = wm.game().server().ball_decay;
-    return kick_to(wm, *best, std::min(3.0, d * (1.0 - decay) + 0.9));
+    return kick_to(wm, *best, pass_speed(wm, geom::dist(*best, ball)));
   }
   // Dribble: push the ball a few metres into the freest direction towards goal.
   const double goal_dir = geom::dir_deg(kTheirGoal - ball);
@@ -276,9 +274,10 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
   if (g.goalie()) {
     // After his own restart kick he may not touch the ball again (catch included) until
     // someone else has: guard the goal meanwhile.
-    if (taker_lock_ && taker_dashed_) return goalie_guard(wm);
-    if (taker_lock_ && wm.ball_kickable()) return goalie_with_ball(wm, goalie_mem_, -1000);
-    if (taker_lock_) return goalie_guard(wm);
+    if (taker_lock_) {
+      if (!taker_dashed_ && wm.ball_kickable()) return goalie_with_ball(wm, goalie_mem_, -1000);
+      return goalie_guard(wm);
+    }
     return goalie_play(wm);
   }
   // The taker of our last set play: more kicks of the same sequence are allowed, anything after
@@ -286,14 +285,14 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
   const bool locked = taker_lock_;
   if (wm.ball_kickable() && !(locked && taker_dashed_)) return on_ball(wm, locked);
   if (locked) {
-    Vec2 target = formation_.position(g.unum(), wm.ball().pos);
-    const Vec2 away = wm.self().pos - wm.ball().pos;
-    if (geom::dist(target, wm.ball().pos) < kTakerKeepAway)
-      target = wm.ball().pos + (away.norm() > 0.1 ? Vec2(away.normalized()) : Vec2(-1.0, 0.0)) * kTakerKeepAway;
-    if (geom::dist(wm.self().pos, wm.ball().pos) < kTakerKeepAway + 0.5) {
-      target = wm.ball().pos + (away.norm() > 0.1 ? Vec2(away.normalized()) : Vec2(-1.0, 0.0)) * (kTakerKeepAway + 1.0);
-      if (auto c = go_to(wm, target, 0.3, 100.0)) return c;
+    const Vec2 ball = wm.ball().pos;
+    const Vec2 away = wm.self().pos - ball;
+    const Vec2 away_dir = away.norm() > 0.1 ? Vec2(away.normalized()) : Vec2(-1.0, 0.0);
+    if (away.norm() < kTakerKeepAway + 0.5) {  // too close: step straight away from it
+      if (auto c = go_to(wm, ball + away_dir * (kTakerKeepAway + 1.0), 0.3, 100.0)) return c;
     }
+    Vec2 target = formation_.position(g.unum(), ball);
+    if (geom::dist(target, ball) < kTakerKeepAway) target = ball + away_dir * kTakerKeepAway;
     return position(wm, target);
   }
   if (auto t = tackle(wm)) return t;
