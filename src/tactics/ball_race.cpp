@@ -1,0 +1,130 @@
+// The ball race; see ball_race.h.
+#include "tactics/ball_race.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geom/angle.h"
+
+namespace parallax::tactics {
+
+RunProfile::RunProfile(const rcss::ServerParams& sp, const rcss::PlayerType& type) {
+  speed_max_ = type.real_speed_max(sp);
+  const double accel = sp.max_dash_power * type.dash_power_rate * type.effort_max;
+  dist_.assign(kMaxCycles + 1, 0.0);
+  double v = 0.0, p = 0.0;
+  for (int k = 1; k <= kMaxCycles; ++k) {
+    v = std::min(v + accel, type.player_speed_max);  // the server's _inc caps the speed
+    p += v;
+    v *= type.player_decay;
+    dist_[static_cast<std::size_t>(k)] = p;
+    // The decayed velocity is what the next dash builds on: v is the post-decay speed here.
+  }
+}
+
+double RunProfile::dist(int cycles) const {
+  if (cycles <= 0 || dist_.empty()) return 0.0;
+  if (cycles <= kMaxCycles) return dist_[static_cast<std::size_t>(cycles)];
+  return dist_.back() + (cycles - kMaxCycles) * speed_max_;
+}
+
+bool can_reach(const RacePlayer& p, const Vec2& b, int t, double extra) {
+  // His velocity carries him on meanwhile (it decays geometrically).
+  const double q = p.decay;
+  return can_reach_from(p, p.pos + p.vel * ((1.0 - std::pow(q, t)) / (1.0 - q)), b, t, extra);
+}
+
+bool can_reach_from(const RacePlayer& p, const Vec2& from, const Vec2& b, int t, double extra) {
+  const Vec2 to = b - from;
+  const double len = to.norm();
+  const double d = len - p.control - extra;
+  if (d <= 0.0) return true;
+  int turns = 0;
+  if (p.body) {
+    const double off = std::fabs(geom::angle_diff_deg(geom::dir_deg(to), *p.body));
+    // Dashing slightly off still passes within his control radius of the ball.
+    const double tol = std::max(12.0, geom::kRad2Deg * std::atan2(p.control, std::max(len, 0.1)));
+    const double one_turn = 180.0 / (1.0 + p.inertia * p.vel.norm());
+    if (off > tol && d > 0.6) turns = off <= one_turn ? 1 : 2;
+  } else if (p.teammate && d > 0.6) {
+    turns = 1;  // a teammate's body we do not know: count the turn (our side errs safe)
+  }
+  if (t <= turns) return false;
+  return p.run->dist(t - turns) >= d;
+}
+
+RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_vel, const RaceOptions& opt) {
+  const auto& sp = *field.sp;
+  RaceResult r;
+  const double q = sp.ball_decay;
+  const double half_len = 52.5, half_wid = 34.0;  // the pitch's fixed size
+  Vec2 b = ball_pos, v = ball_vel;
+  double spread_sum = 0.0;  // sum of q^k: the path's noise grows with it
+  const int n = static_cast<int>(field.players.size());
+  // Each player's drift: his velocity carries him sum_{k<t} q^k times itself.
+  std::vector<double> qpow(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) qpow[static_cast<std::size_t>(i)] = std::pow(field.players[static_cast<std::size_t>(i)].decay, opt.delay);
+  for (int step = 0; step <= opt.horizon; ++step) {
+    const int t = step + opt.delay;  // cycles everybody has had to move
+    if (step > 0) {
+      const Vec2 prev = b;
+      b += v;
+      v *= q;
+      spread_sum = spread_sum * q + 1.0;
+      if (std::fabs(b.x()) > half_len + sp.ball_size || std::fabs(b.y()) > half_wid + sp.ball_size) {
+        r.out_cycle = t;
+        r.out_ball = b;
+        if (b.x() > half_len && prev.x() <= half_len + sp.ball_size) {
+          const double a = (half_len - prev.x()) / std::max(1e-9, b.x() - prev.x());
+          const double y = prev.y() + a * (b.y() - prev.y());
+          if (std::fabs(y) < sp.goal_width * 0.5) {
+            r.goal_cycle = t;
+            r.goal_y = y;
+          }
+        }
+        break;
+      }
+    }
+    r.last_ball = b;
+    const double spread = field.ball_error + field.kick_noise * spread_sum;
+    for (int i = 0; i < n; ++i) {
+      if (i == opt.skip) continue;
+      const RacePlayer& p = field.players[static_cast<std::size_t>(i)];
+      const double qp = qpow[static_cast<std::size_t>(i)];
+      qpow[static_cast<std::size_t>(i)] = qp * p.decay;
+      const Vec2 from = p.pos + p.vel * ((1.0 - qp) / (1.0 - p.decay));
+      if (p.teammate) {
+        if (!opt.mates || r.mate >= 0 || p.offside) continue;
+        if (can_reach_from(p, from, b, t, -p.uncertainty)) {
+          r.mate = i;
+          r.mate_cycle = t;
+          r.mate_ball = b;
+        }
+      } else {
+        if (r.opp >= 0) continue;
+        if (can_reach_from(p, from, b, t, p.uncertainty + spread)) {
+          r.opp = i;
+          r.opp_cycle = t;
+          r.opp_ball = b;
+        }
+      }
+    }
+    if (r.opp >= 0 && (r.mate >= 0 || !opt.mates)) break;
+    const int first = r.mate >= 0 ? (r.opp >= 0 ? std::min(r.mate_cycle, r.opp_cycle) : r.mate_cycle) : r.opp_cycle;
+    if (first >= 0 && t >= first + opt.follow) break;
+  }
+  return r;
+}
+
+double margin_probability(double margin) { return 1.0 / (1.0 + std::exp(-1.6 * (margin - 0.5))); }
+
+double one_kick_speed(const rcss::ServerParams& sp, const Vec2& ball_vel, double accel_max, double dir) {
+  // The largest s with |s u - v| <= accel_max, u the unit vector of dir.
+  const Vec2 u = geom::polar(1.0, dir);
+  const double along = ball_vel.dot(u);
+  const double disc = accel_max * accel_max - ball_vel.squaredNorm() + along * along;
+  if (disc < 0.0) return 0.0;
+  return std::clamp(along + std::sqrt(disc), 0.0, sp.ball_speed_max);
+}
+
+}  // namespace parallax::tactics
