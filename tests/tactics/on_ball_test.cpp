@@ -1,0 +1,244 @@
+// The on-ball search in constructed situations: the ball race against hand-stepped balls, passes
+// to open and covered teammates, an opponent's uncertainty region, shots at an open and a
+// guarded goal, dribbles away from a near opponent, and a chain that finds pass-then-shot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tactics/ball_race.h"
+#include "tactics/chain_search.h"
+#include "tactics/field_value.h"
+#include "tactics/on_ball_actions.h"
+
+namespace parallax::tactics {
+namespace {
+
+const rcss::ServerParams kSp;
+const rcss::PlayerType kType = rcss::default_player_type(kSp);
+const RunProfile kRun(kSp, kType);
+
+RacePlayer player(bool mate, const Vec2& pos, int unum, std::optional<double> body = std::nullopt) {
+  RacePlayer p;
+  p.pos = pos;
+  p.body = body;
+  p.run = &kRun;
+  p.decay = kType.player_decay;
+  p.inertia = kType.inertia_moment;
+  p.control = kType.kickable_area(kSp);
+  p.teammate = mate;
+  p.unum = unum;
+  return p;
+}
+
+// Self (index 0) at `me` with the ball 0.5 m in front, facing `body`.
+struct Scene {
+  RaceField field;
+  HolderState root;
+  Scene(const Vec2& me, double body = 0.0) {
+    field.sp = &kSp;
+    RacePlayer s = player(true, me, 10, body);
+    s.self = true;
+    field.players.push_back(s);
+    root.holder = 0;
+    root.ball = me + geom::polar(0.5, body);
+    root.body = body;
+    root.kick_accel = 2.2;
+  }
+  int mate(const Vec2& pos, int unum) {
+    field.players.push_back(player(true, pos, unum));
+    return static_cast<int>(field.players.size()) - 1;
+  }
+  int opp(const Vec2& pos, int unum, double uncertainty = 0.0, bool goalie = false) {
+    RacePlayer p = player(false, pos, unum);
+    p.uncertainty = uncertainty;
+    p.goalie = goalie;
+    if (goalie) p.control = 1.3;
+    field.players.push_back(p);
+    return static_cast<int>(field.players.size()) - 1;
+  }
+};
+
+TEST(RunProfile, MatchesFullDashesStepByStep) {
+  double v = 0.0, p = 0.0;
+  for (int k = 1; k <= 20; ++k) {
+    v = std::min(v + 100.0 * kType.dash_power_rate * kType.effort_max, kType.player_speed_max);
+    p += v;
+    v *= kType.player_decay;
+    EXPECT_NEAR(kRun.dist(k), p, 1e-9) << k;
+  }
+  EXPECT_EQ(kRun.dist(0), 0.0);
+  EXPECT_GT(kRun.dist(80), kRun.dist(60));
+}
+
+TEST(BallRace, BallPathAndFirstArrivalsFollowTheServerStep) {
+  Scene s(Vec2(0, 0));
+  const int m = s.mate(Vec2(15, 0), 9);
+  const int o = s.opp(Vec2(15, 12), 4);
+  RaceOptions ro;
+  ro.skip = 0;
+  const Vec2 vel(2.0, 0.0);
+  const RaceResult r = race(s.field, Vec2(0.5, 0), vel, ro);
+  ASSERT_EQ(r.mate, m);
+  // The ball after t steps: 0.5 + 2 (1 - 0.94^t) / 0.06; the teammate standing on the line needs
+  // it within his kickable area plus what he runs meanwhile (one turn: his body is unknown).
+  auto ball_x = [](int t) { return 0.5 + 2.0 * (1.0 - std::pow(kSp.ball_decay, t)) / (1.0 - kSp.ball_decay); };
+  const int t = r.mate_cycle;
+  EXPECT_NEAR(r.mate_ball.x(), ball_x(t), 1e-9);
+  EXPECT_LE(15.0 - ball_x(t) - kType.kickable_area(kSp), kRun.dist(t - 1) + 1e-9);
+  EXPECT_GT(15.0 - ball_x(t - 1) - kType.kickable_area(kSp), kRun.dist(t - 2));
+  EXPECT_TRUE(r.opp < 0 || r.opp_cycle > r.mate_cycle);
+  (void)o;
+}
+
+TEST(BallRace, OneKickSpeedAddsToTheBallsVelocity) {
+  // From rest: the acceleration limit. A ball already rolling that way goes faster, one rolling
+  // against the kick slower, and the ball's top speed caps it.
+  EXPECT_NEAR(one_kick_speed(kSp, Vec2::Zero(), 2.0, 30.0), 2.0, 1e-12);
+  EXPECT_NEAR(one_kick_speed(kSp, Vec2(0.5, 0), 2.0, 0.0), 2.5, 1e-12);
+  EXPECT_NEAR(one_kick_speed(kSp, Vec2(-0.5, 0), 2.0, 0.0), 1.5, 1e-12);
+  EXPECT_NEAR(one_kick_speed(kSp, Vec2(2.0, 0), 2.0, 0.0), kSp.ball_speed_max, 1e-12);
+}
+
+TEST(OnBall, AnOpenTeammateGetsThePass) {
+  // Pressed from the front and the side, one teammate open 12 m away on the left, another
+  // covered on the right: the search passes to the open one.
+  Scene s(Vec2(-10, 0));
+  const int open = s.mate(Vec2(-4, 11), 7);
+  const int covered = s.mate(Vec2(2, -8), 8);
+  s.opp(Vec2(-8.3, 0.3), 9);
+  s.opp(Vec2(-9.5, -1.8), 10);
+  s.opp(Vec2(1.6, -8.2), 3);
+  s.opp(Vec2(1.0, -6.0), 2);
+  const ChainResult r = search_chain(s.field, s.root);
+  ASSERT_FALSE(r.chain.empty());
+  const OnBallAction& a = r.chain.front();
+  EXPECT_TRUE(a.kind == OnBallKind::kPass || a.kind == OnBallKind::kThrough) << on_ball_kind_name(a.kind);
+  EXPECT_EQ(a.next_holder, open);
+  EXPECT_GT(a.chance, 0.8);
+  EXPECT_NE(a.next_holder, covered);
+}
+
+TEST(OnBall, APassThroughAnOpponentsReachIsRejected) {
+  Scene s(Vec2(0, 0));
+  const int m = s.mate(Vec2(20, 0), 9);
+  s.opp(Vec2(10, 0.8), 4);  // on the lane, halfway
+  for (const double arrive : {0.7, 1.5, 2.3}) {
+    const double speed = std::min(3.0, arrive + 19.5 * (1.0 - kSp.ball_decay));
+    const OnBallAction a = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(20, 0), speed, m);
+    EXPECT_LT(a.chance, 0.35) << arrive;
+  }
+  // Without him the same pass arrives.
+  s.field.players.pop_back();
+  const OnBallAction a = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(20, 0), 2.0, m);
+  EXPECT_EQ(a.next_holder, m);
+  EXPECT_GT(a.chance, 0.9);
+}
+
+TEST(OnBall, AnUncertainOpponentMakesAMarginalPassUnsafe) {
+  // An opponent 6.5 m off the lane: seen this cycle the pass is safe; unseen for a while (his
+  // region 4 m wide) he may be nearer the lane, and the same pass is not.
+  Scene s(Vec2(0, 0));
+  const int m = s.mate(Vec2(18, 0), 9);
+  const int o = s.opp(Vec2(9, 6.5), 4, 0.0);
+  const OnBallAction seen = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(18, 0), 2.2, m);
+  s.field.players[static_cast<std::size_t>(o)].uncertainty = 4.0;
+  const OnBallAction unseen = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(18, 0), 2.2, m);
+  EXPECT_EQ(seen.next_holder, m);
+  EXPECT_GT(seen.chance, 0.9);
+  EXPECT_LT(unseen.chance, 0.5);
+  EXPECT_LT(unseen.value, seen.value);
+}
+
+TEST(OnBall, AnUnguardedGoalIsShotAt) {
+  Scene s(Vec2(38, 3));
+  s.mate(Vec2(30, -10), 9);
+  s.opp(Vec2(20, 0), 4);  // far behind
+  const ChainResult r = search_chain(s.field, s.root);
+  ASSERT_FALSE(r.chain.empty());
+  EXPECT_EQ(r.chain.front().kind, OnBallKind::kShot);
+  EXPECT_GT(r.chain.front().chance, 0.9);
+}
+
+TEST(OnBall, AGoalieOnTheLineCutsTheShotChanceAtHisSide) {
+  // From 16 m, the goalie standing at the left post: a shot at that post is stopped, one at the
+  // far post has a chance the intercept model computes, not one guessed from distance.
+  Scene s(Vec2(36.5, 0));
+  s.opp(Vec2(51.5, 5.5), 1, 0.0, true);
+  const OnBallAction near = evaluate_shot(s.field, s.root, 6.0);
+  const OnBallAction far = evaluate_shot(s.field, s.root, -6.0);
+  EXPECT_LT(near.chance, 0.1);
+  EXPECT_GT(far.chance, 0.5);
+  // With no goalie at all both go in.
+  s.field.players.pop_back();
+  EXPECT_GT(evaluate_shot(s.field, s.root, 6.0).chance, 0.9);
+}
+
+TEST(OnBall, ADribbleKeepsTheBallAwayFromANearOpponent) {
+  // Facing +y with an opponent 3.5 m away behind on the right: dribbling towards him is lost,
+  // straight on away from him is kept, and the best dribble ends farther from him.
+  Scene s(Vec2(0, 0), 90.0);
+  const Vec2 opp(2.5, -2.5);
+  s.opp(opp, 5);
+  EXPECT_LT(evaluate_dribble(s.field, s.root, -45.0, 4).chance, 0.1);
+  EXPECT_LT(evaluate_dribble(s.field, s.root, 0.0, 8).chance, 0.1);
+  EXPECT_GT(evaluate_dribble(s.field, s.root, 90.0, 8).chance, 0.9);
+  ActionOptions only_dribbles;
+  only_dribbles.passes = only_dribbles.through = only_dribbles.space = false;
+  only_dribbles.shots = only_dribbles.hold = false;
+  const auto acts = generate_actions(s.field, s.root, only_dribbles);
+  ASSERT_FALSE(acts.empty());
+  const OnBallAction* best = &acts.front();
+  for (const auto& a : acts)
+    if (a.value > best->value) best = &a;
+  EXPECT_GT(geom::dist(best->end, opp), geom::dist(s.root.ball, opp) + 2.0);
+  EXPECT_GT(best->chance, 0.9);
+}
+
+TEST(OnBall, TheChainFindsPassThenShotWhereNoSingleActionShoots) {
+  // Wide on the right, 28 m from goal, every shot blocked by two defenders and the goalie on the
+  // near post; a teammate free in the middle 13 m out: pass, then he shoots at the far post.
+  Scene s(Vec2(33, -20), 90.0);
+  const int m = s.mate(Vec2(40, 2), 9);
+  s.opp(Vec2(51.0, -5.5), 1, 0.0, true);
+  s.opp(Vec2(41.0, -13.0), 2);
+  s.opp(Vec2(44.0, -10.5), 3);
+  s.opp(Vec2(35.0, -23.0), 4);
+  s.opp(Vec2(30.0, -18.0), 5);
+  for (const auto& a : generate_actions(s.field, s.root)) {
+    if (a.kind == OnBallKind::kShot) {
+      EXPECT_LT(a.chance, 0.1);
+    }
+  }
+  ChainOptions one;
+  one.max_depth = 1;
+  const ChainResult single = search_chain(s.field, s.root, one);
+  ASSERT_EQ(single.chain.size(), 1u);
+  EXPECT_NE(single.chain.front().kind, OnBallKind::kShot);
+  const ChainResult chain = search_chain(s.field, s.root);
+  ASSERT_GE(chain.chain.size(), 2u);
+  EXPECT_TRUE(chain.chain[0].kind == OnBallKind::kPass || chain.chain[0].kind == OnBallKind::kThrough);
+  EXPECT_EQ(chain.chain[0].next_holder, m);
+  EXPECT_EQ(chain.chain[1].kind, OnBallKind::kShot);
+  EXPECT_GT(chain.chain[1].target.y(), 0.0);  // the far post, away from the goalie
+  EXPECT_GT(chain.chain[1].chance, 0.5);
+  EXPECT_GT(chain.value, single.value + 50.0);
+}
+
+TEST(OnBall, OffsideTeammatesAreNotPassedTo) {
+  Scene s(Vec2(10, 0));
+  const int m = s.mate(Vec2(30, 0), 9);
+  s.opp(Vec2(25, 10), 4);
+  s.root.offside_x = 25.0;
+  for (const auto& a : generate_actions(s.field, s.root)) EXPECT_NE(a.next_holder, m);
+}
+
+TEST(FieldValue, KeepingTheBallAheadIsWorthMoreThanLosingItAtHome) {
+  EXPECT_GT(FieldValue::ours(Vec2(30, 0)), FieldValue::ours(Vec2(0, 0)));
+  EXPECT_GT(FieldValue::ours(Vec2(40, 0)), FieldValue::ours(Vec2(40, 25)));
+  EXPECT_LT(FieldValue::theirs(Vec2(-40, 0)), FieldValue::theirs(Vec2(0, 0)));
+  EXPECT_LT(FieldValue::theirs(Vec2(40, 0)), FieldValue::ours(Vec2(0, 0)));
+  EXPECT_NEAR(FieldValue::ours(Vec2(0, 5)), -FieldValue::theirs(Vec2(0, 5)), 1e-9);
+}
+
+}  // namespace
+}  // namespace parallax::tactics
