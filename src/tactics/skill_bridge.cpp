@@ -4,9 +4,6 @@
 
 namespace parallax::tactics {
 
-namespace {
-
-// Opponents of unknown type are taken as the fastest type: erring towards "he gets there first".
 const rcss::PlayerType& opponent_type(const world::WorldModel& wm, int unum) {
   const auto& g = wm.game();
   const int id = g.their_type_id(unum);
@@ -17,6 +14,8 @@ const rcss::PlayerType& opponent_type(const world::WorldModel& wm, int unum) {
     if (physics::faster_type(g.server(), g.player_type(i), *best)) best = &g.player_type(i);
   return *best;
 }
+
+namespace {
 
 physics::PlayerState state_of(const world::PlayerState& p) {
   physics::PlayerState s;

@@ -12,6 +12,10 @@ namespace parallax::tactics {
 
 skills::SkillContext make_skill_context(const world::WorldModel& wm);
 
+// An opponent's type: his own when the coach or a see told us, else the fastest type (erring
+// towards "he gets there first").
+const rcss::PlayerType& opponent_type(const world::WorldModel& wm, int unum);
+
 // Our own state as the physics model takes it.
 physics::PlayerState self_state(const world::WorldModel& wm);
 

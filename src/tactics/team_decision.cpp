@@ -10,6 +10,7 @@
 #include "skills/movement.h"
 #include "tactics/actions.h"
 #include "tactics/defence.h"
+#include "tactics/on_ball.h"
 #include "tactics/skill_bridge.h"
 
 namespace parallax::tactics {
@@ -135,70 +136,12 @@ std::optional<rcss::Command> TeamDecision::before_kick_off(const world::WorldMod
 }
 
 std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm, bool set_play) {
-  const auto& self = wm.self();
-  const Vec2 ball = wm.ball().pos;
-  const double goal_dist = geom::dist(ball, kTheirGoal);
-  // Shoot at the goal corner farther from their goalie.
-  if (goal_dist < 22.0) {
-    double goalie_y = 0.0;
-    for (const auto& o : wm.opponents())
-      if (o.goalie && o.age < 10) goalie_y = o.pos.y();
-    const Vec2 target(52.5, goalie_y > 0 ? -5.5 : 5.5);
-    return kick_to(wm, target, 3.0);
+  if (auto c = decide_on_ball(wm, situation_, run_profiles_, set_play)) {
+    events_.push_back(c->summary);
+    return c->command;
   }
-  // Pass to the teammate ahead with the freest lane.
-  double best_score = -1e9;
-  std::optional<Vec2> best;
-  for (const auto& t : wm.teammates()) {
-    if (t.age > 3 || t.goalie) continue;
-    const Vec2 to = t.pos - ball;
-    const double d = to.norm();
-    if (d < 6.0 || d > 30.0 || t.pos.x() < self.pos.x() - 8.0) continue;
-    double lane = 1e9;
-    for (const auto& o : wm.opponents()) {
-      if (o.age > 8) continue;
-      const Vec2 rel = o.pos - ball;
-      const double along = std::clamp(rel.dot(to) / (d * d), 0.0, 1.0);
-      lane = std::min(lane, (rel - along * to).norm() - along * d * 0.25);
-    }
-    if (lane < 2.0) continue;
-    const double score = t.pos.x() + 0.3 * std::min(lane, 8.0) - 0.1 * std::fabs(t.pos.y());
-    if (score > best_score) {
-      best_score = score;
-      best = t.pos;
-    }
-  }
-  double nearest_opp = 1e9;
-  for (const auto& o : wm.opponents())
-    if (o.age < 5) nearest_opp = std::min(nearest_opp, geom::dist(o.pos, ball));
-  // Under pressure deep in our half: clear long and wide, away from our goal.
-  if (ball.x() < -25.0 && nearest_opp < 4.0 && !(best && best->x() > ball.x() + 10.0)) {
-    const Vec2 wing(std::min(ball.x() + 35.0, 10.0), ball.y() >= 0 ? 30.0 : -30.0);
-    return kick_to(wm, wing, 3.0);
-  }
-  if (best && (set_play || nearest_opp < 6.0 || best->x() > self.pos.x() + 5.0)) {
-    return kick_to(wm, *best, pass_speed(wm, geom::dist(*best, ball)));
-  }
-  // Dribble: push the ball a few metres into the freest direction towards goal.
-  const double goal_dir = geom::dir_deg(kTheirGoal - ball);
-  double best_dir = goal_dir, best_free = -1e9;
-  for (int k = -4; k <= 4; ++k) {
-    const double dir = goal_dir + 20.0 * k;
-    const Vec2 spot = ball + geom::polar(4.0, dir);
-    if (std::fabs(spot.y()) > 32.0 || spot.x() > 51.0) continue;
-    double free = 10.0;
-    for (const auto& o : wm.opponents())
-      if (o.age < 5) free = std::min(free, geom::dist(o.pos, spot));
-    free -= 0.02 * std::fabs(k) * 20.0;
-    if (free > best_free) {
-      best_free = free;
-      best_dir = dir;
-    }
-  }
-  // A restart's taker may not follow his own kick: no dribble, kick it long into space.
-  if (set_play) return kick_to(wm, ball + geom::polar(25.0, best_dir), 2.6);
-  if (nearest_opp < 2.5) return kick_to(wm, ball + geom::polar(20.0, best_dir), 2.2);
-  return kick_to(wm, ball + geom::polar(10.0, best_dir), 0.85);
+  // Nothing to choose from (a ball we cannot kick after all): towards their goal.
+  return kick_to(wm, kTheirGoal, 2.5);
 }
 
 std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel& wm) {

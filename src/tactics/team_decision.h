@@ -9,6 +9,7 @@
 #include "rcss/commands.h"
 #include "tactics/formation.h"
 #include "tactics/goalie.h"
+#include "tactics/on_ball.h"
 #include "tactics/situation.h"
 #include "world/world_model.h"
 
@@ -31,8 +32,9 @@ class TeamDecision {
   std::optional<rcss::Command> their_set_play(const world::WorldModel& wm);
   std::optional<rcss::Command> play_on(const world::WorldModel& wm);
   std::optional<rcss::Command> goalie_play(const world::WorldModel& wm);
-  // With the ball: shoot, pass, clear or dribble. `set_play`: a restart (or the rest of its kick
-  // sequence), where the taker may not touch the ball again after a dash: no dribble.
+  // With the ball: the chain search's first action (pass, dribble, shot, hold, kick into space).
+  // `set_play`: a restart (or the rest of its kick sequence), where the taker may not touch the
+  // ball again after a dash: no dribble, no hold.
   std::optional<rcss::Command> on_ball(const world::WorldModel& wm, bool set_play = false);
   std::optional<rcss::Command> position(const world::WorldModel& wm, Vec2 target);
   std::optional<rcss::Command> move_to(const world::WorldModel& wm, const Vec2& target, bool urgent);
@@ -53,6 +55,7 @@ class TeamDecision {
   Formation formation_;
   Situation situation_;  // rebuilt every decision: intercept table, press, marks, lines
   GoalieMemory goalie_mem_;
+  RunProfiles run_profiles_;  // per player type, for the on-ball search's ball race
   std::vector<std::string> events_;
   long last_intercept_cycle_ = -1000;
   rcss::PlayMode last_mode_;

@@ -1,0 +1,124 @@
+// The on-ball decision; see on_ball.h.
+#include "tactics/on_ball.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "physics/ball_model.h"
+#include "skills/kick.h"
+#include "tactics/actions.h"
+#include "tactics/skill_bridge.h"
+
+namespace parallax::tactics {
+
+namespace {
+constexpr int kMaxMateAge = 10;
+constexpr int kMaxOppAge = 30;
+constexpr double kMaxOppUncertainty = 8.0;
+constexpr double kMaxMateUncertainty = 2.0;
+
+bool in_their_penalty_area(const Vec2& p) { return p.x() > 36.0 && std::fabs(p.y()) < 20.16; }
+}  // namespace
+
+const RunProfile& RunProfiles::of(const world::WorldModel& wm, const rcss::PlayerType& type) {
+  for (auto& [t, p] : cache_)
+    if (t == &type) return p;
+  cache_.emplace_back(&type, RunProfile(wm.game().server(), type));
+  return cache_.back().second;
+}
+
+RaceField race_field(const world::WorldModel& wm, const Situation& s, RunProfiles& profiles) {
+  const auto& g = wm.game();
+  const auto& sp = g.server();
+  RaceField f;
+  f.sp = &sp;
+  RacePlayer me;
+  me.pos = wm.self().pos;
+  me.vel = wm.self().vel;
+  me.body = wm.self().body;
+  me.run = &profiles.of(wm, g.self_type());
+  me.decay = g.self_type().player_decay;
+  me.inertia = g.self_type().inertia_moment;
+  me.control = g.self_type().kickable_area(sp);
+  me.teammate = me.self = true;
+  me.unum = g.unum();
+  me.goalie = g.goalie();
+  f.players.push_back(me);
+  for (const auto& t : wm.teammates()) {
+    if (t.age > kMaxMateAge) continue;
+    const auto* type = &g.player_type(g.our_type_id(t.unum));
+    RacePlayer p;
+    p.pos = t.pos;
+    p.vel = t.vel;
+    if (t.body && t.body_age <= 2) p.body = t.body;
+    p.run = &profiles.of(wm, *type);
+    p.decay = type->player_decay;
+    p.inertia = type->inertia_moment;
+    p.control = type->kickable_area(sp);
+    p.uncertainty = std::min(kMaxMateUncertainty, t.pos_sigma);
+    p.teammate = true;
+    p.goalie = t.goalie;
+    p.unum = t.unum;
+    p.offside = t.pos.x() > std::max(s.offside_line_x, wm.ball().pos.x());
+    f.players.push_back(p);
+  }
+  for (const auto& o : wm.opponents()) {
+    if (o.age > kMaxOppAge) continue;
+    const auto* type = &opponent_type(wm, o.unum);
+    RacePlayer p;
+    p.pos = o.pos;
+    p.vel = o.vel;
+    if (o.body && o.body_age <= 2) p.body = o.body;
+    p.run = &profiles.of(wm, *type);
+    p.decay = type->player_decay;
+    p.inertia = type->inertia_moment;
+    p.control = o.goalie && in_their_penalty_area(o.pos) ? physics::catchable_reach(sp, *type)
+                                                         : type->kickable_area(sp);
+    // Plan against the region he may be in: the estimate's error, grown while unseen.
+    p.uncertainty = std::min(kMaxOppUncertainty, 2.0 * o.pos_sigma);
+    p.goalie = o.goalie;
+    p.unum = o.unum;
+    f.players.push_back(p);
+  }
+  f.ball_error = std::min(2.0, 2.0 * wm.ball().pos_sigma);
+  // Half the full-power kick noise radius: its typical size, not its worst.
+  f.kick_noise = 0.5 * g.self_type().kick_rand;
+  return f;
+}
+
+std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Situation& s, RunProfiles& profiles,
+                                           bool set_play, const ChainOptions& opt_in) {
+  if (!wm.ball_kickable()) return std::nullopt;
+  const auto& g = wm.game();
+  const RaceField field = race_field(wm, s, profiles);
+  HolderState root;
+  root.holder = 0;
+  root.ball = wm.ball().pos;
+  root.ball_vel = wm.ball().vel;
+  root.body = wm.self().body;
+  root.kick_accel = physics::max_kick_accel(g.server(), g.self_type(), self_state(wm), root.ball);
+  root.can_dribble = root.can_hold = !set_play;
+  root.offside_x = s.offside_line_x;
+  ChainOptions opt = opt_in;
+  if (set_play) opt.first.dribbles = opt.first.hold = false;
+  OnBallChoice c;
+  c.search = search_chain(field, root, opt);
+  if (c.search.chain.empty()) return std::nullopt;
+  const OnBallAction& a = c.search.chain.front();
+  if (a.kind == OnBallKind::kHold) {
+    const auto ctx = make_skill_context(wm);
+    auto h = skills::hold_ball(ctx);
+    c.command = h ? *h : face(wm, Vec2(52.5, 0.0));
+  } else {
+    c.command = kick_to(wm, a.target, a.speed);
+  }
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "onball time %d %s to (%.1f %.1f) speed %.2f chance %.2f value %.1f chain %zu evaluated %d",
+                g.time(), on_ball_kind_name(a.kind), a.target.x(), a.target.y(), a.speed, a.chance,
+                c.search.value, c.search.chain.size(), c.search.evaluated);
+  c.summary = buf;
+  return c;
+}
+
+}  // namespace parallax::tactics

@@ -1,0 +1,41 @@
+// The on-ball decision on the world model: the race field built from what we know (every
+// opponent planned against his uncertainty region, the goalie with his catch reach in his area,
+// teammates beyond the offside line kept out of forward balls), the chain search run, and its
+// first action turned into this cycle's kick.
+#pragma once
+
+#include <deque>
+#include <optional>
+#include <string>
+
+#include "rcss/commands.h"
+#include "tactics/chain_search.h"
+#include "tactics/situation.h"
+#include "world/world_model.h"
+
+namespace parallax::tactics {
+
+// One type's run profile per player type id, built once from the world model's types.
+class RunProfiles {
+ public:
+  const RunProfile& of(const world::WorldModel& wm, const rcss::PlayerType& type);
+
+ private:
+  // A deque: adding a type keeps the references handed out before valid.
+  std::deque<std::pair<const rcss::PlayerType*, RunProfile>> cache_;
+};
+
+struct OnBallChoice {
+  ChainResult search;
+  rcss::Command command;
+  std::string summary;  // for the event log
+};
+
+// The race field as the world model sees it (self first); `profiles` must outlive it.
+RaceField race_field(const world::WorldModel& wm, const Situation& s, RunProfiles& profiles);
+
+// The decision with the ball kickable. `set_play`: a restart's taker (no dribble, no hold).
+std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Situation& s, RunProfiles& profiles,
+                                           bool set_play, const ChainOptions& opt = {});
+
+}  // namespace parallax::tactics
