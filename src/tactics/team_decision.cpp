@@ -34,6 +34,8 @@ constexpr double kTakerKeepAway = 2.5;
 // Half the view cone we count on when judging what the neck can bring into view: the v18
 // normal view is 120 degrees wide (player.cpp, change_view), less a margin.
 constexpr double kViewHalfSafe = 45.0;
+// The kick skill plans at most three kicks to give the ball its velocity.
+constexpr int kMaxKicks = 3;
 }  // namespace
 
 bool TeamDecision::our_kickoff(const world::WorldModel& wm) const {
@@ -136,8 +138,20 @@ std::optional<rcss::Command> TeamDecision::before_kick_off(const world::WorldMod
 }
 
 std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm, bool set_play) {
+  const long now = wm.game().cycles_sensed();
+  KickIntent& k = kick_intent_;
+  if (k.last_cycle == now - 1 && k.kicks_done < kMaxKicks) {  // finish the kick under way
+    k.last_cycle = now;
+    ++k.kicks_done;
+    return kick_to(wm, k.target, k.speed);
+  }
   if (auto c = decide_on_ball(wm, situation_, run_profiles_, set_play)) {
     events_.push_back(c->summary);
+    const OnBallAction& a = c->search.chain.front();
+    if (a.kind != OnBallKind::kHold) {
+      const Vec2 vel = geom::polar(a.speed, geom::dir_deg(a.target - wm.ball().pos));
+      if (skills::plan_kick(make_skill_context(wm), vel).kicks.size() > 1) k = KickIntent{a.target, a.speed, now, 1};
+    }
     return c->command;
   }
   // Nothing to choose from (a ball we cannot kick after all): towards their goal.

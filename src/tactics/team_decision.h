@@ -56,6 +56,16 @@ class TeamDecision {
   Situation situation_;  // rebuilt every decision: intercept table, press, marks, lines
   GoalieMemory goalie_mem_;
   RunProfiles run_profiles_;  // per player type, for the on-ball search's ball race
+  // A kick of several kicks under way: its target and speed, and the cycle of its last kick. The
+  // next kicks finish it instead of searching again (a new choice from a half-kicked ball sent
+  // passes in directions nobody had chosen).
+  struct KickIntent {
+    Vec2 target = Vec2::Zero();
+    double speed = 0.0;
+    long last_cycle = -1000;
+    int kicks_done = 0;
+  };
+  KickIntent kick_intent_;
   std::vector<std::string> events_;
   long last_intercept_cycle_ = -1000;
   rcss::PlayMode last_mode_;
