@@ -26,6 +26,16 @@ ConvexPolygon Sighting::region() const {
 
 namespace {
 
+// The velocity after a known push (our own kick): accel added, the speed capped as the server's
+// ball does.
+Vec2 pushed_velocity(const Vec2& v, const Motion& m) {
+  if (!m.accel) return v;
+  Vec2 out = v + *m.accel;
+  const double n = out.norm();
+  if (n > m.speed_max) out *= m.speed_max / n;
+  return out;
+}
+
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 // ----------------------------------------------------------------------------- B0
@@ -37,7 +47,13 @@ class BaselineFilter final : public TrackFilter {
   void predict(const Motion& m) override {
     ++since_seen_;
     if (m.frozen) return;
-    pos_ += vel_;
+    vel_ = pushed_velocity(vel_, m);
+    if (m.collided) {
+      pos_ += 0.5 * vel_;
+      vel_ *= -0.1;
+    } else {
+      pos_ += vel_;
+    }
     vel_ *= m.decay;
   }
   void observe(const Sighting& s, const Motion& m) override {
@@ -109,6 +125,12 @@ class DenoiserFilter final : public TrackFilter {
     const Vec2 d = x_.tail<2>();
     Vec2 push(0, 0);  // players: the mean dash along a body seen lately
     if (ball_) {
+      x_.tail<2>() = pushed_velocity(x_.tail<2>(), m);
+      if (m.collided) {  // it stopped against us: about half the step, then -0.1 of the speed
+        x_.head<2>() += 0.5 * x_.tail<2>();
+        x_.tail<2>() *= -0.1;
+        P_.block<2, 2>(0, 0) += Matrix2d::Identity() * 0.09;
+      }
       // p' = p + v + e, v' = decay (v + e): e is movement noise (|e| <= rand |v|) or a kick.
       F.block<2, 2>(0, 2) = Matrix2d::Identity();
       F.block<2, 2>(2, 2) = Matrix2d::Identity() * m.decay;

@@ -36,6 +36,11 @@ struct Motion {
   std::optional<double> body;  // players: global body direction when seen lately
   int body_age = 0;            // cycles since that body direction was seen
   bool kickable = false;       // ball: some player may touch it this cycle
+  // Ball: a push we know of this cycle (our own kick, noise-free), added to the velocity before
+  // the step; and a collision with us (the server reverses the velocity to -0.1 of itself).
+  std::optional<geom::Vec2> accel;
+  bool collided = false;
+  double speed_max = 3.0;      // ball_speed_max, the cap on a pushed velocity
   bool frozen = false;         // nothing moves (before kick-off)
 };
 

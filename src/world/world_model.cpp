@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/ball_model.h"
 #include "rcss/sexp.h"
 
 namespace parallax::world {
@@ -88,15 +89,29 @@ void WorldModel::on_commands_sent(const std::vector<rcss::Command>& cmds) {
   sent_turn_.reset();
   sent_neck_.reset();
   sent_kick_ = false;
+  sent_kick_accel_.reset();
   for (const auto& c : cmds) {
     if (c.kind != rcss::CommandKind::kTurn && c.kind != rcss::CommandKind::kTurnNeck &&
         c.kind != rcss::CommandKind::kKick)
       continue;
+    const auto e = rcss::read_sexp(c.text);
     if (c.kind == rcss::CommandKind::kKick) {
       sent_kick_ = true;
+      // The kick's noise-free push, from where we believe ball and body are now, so that the
+      // next cycles' estimate moves with it before the ball is seen again.
+      if (e.value && e.value->items.size() == 3 && ball_kickable()) {
+        const auto power = e.value->items[1].number(), dir = e.value->items[2].number();
+        if (power && dir && std::isfinite(*power) && std::isfinite(*dir)) {
+          physics::PlayerState me;
+          me.pos = self_.pos;
+          me.vel = self_.vel;
+          me.body = self_.body;
+          const physics::BallState b{ball_.pos, ball_.vel};
+          sent_kick_accel_ = physics::kick_accel(game_.server(), game_.self_type(), me, b, *power, *dir);
+        }
+      }
       continue;
     }
-    const auto e = rcss::read_sexp(c.text);
     if (!e.value || e.value->items.size() != 2) continue;
     const auto m = e.value->items[1].number();
     if (!m || !std::isfinite(*m)) continue;
@@ -174,6 +189,7 @@ void WorldModel::on_sense_body(const rcss::SenseBodyMsg& sb) {
   self_.pos_sigma = localizer_.sigma();
 
   // --- predict every track one cycle
+  last_collision_ball_ = sb.collision.ball;
   if (ball_filter_) {
     ball_filter_->predict(ball_motion());
     ++ball_.age;
@@ -195,6 +211,7 @@ void WorldModel::on_sense_body(const rcss::SenseBodyMsg& sb) {
   sent_turn_.reset();
   sent_neck_.reset();
   sent_kick_ = false;
+  sent_kick_accel_.reset();
   refresh_public();
 }
 
@@ -210,6 +227,9 @@ Motion WorldModel::ball_motion() const {
   for (const auto* list : {&mates_, &opps_})
     for (const auto& t : *list) nearest = std::min(nearest, geom::dist(b, t.filter->pos()) - 0.5 * t.filter->pos_sigma());
   m.kickable = nearest < 1.6 || sent_kick_;
+  m.accel = sent_kick_accel_;
+  m.collided = last_collision_ball_;
+  m.speed_max = game_.server().ball_speed_max;
   return m;
 }
 

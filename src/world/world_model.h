@@ -107,6 +107,8 @@ class WorldModel {
   std::optional<rcss::SenseBodyMsg> last_sb_;
   std::optional<double> sent_turn_, sent_neck_;
   bool sent_kick_ = false;
+  std::optional<Vec2> sent_kick_accel_;  // our kick's push, for the next ball prediction
+  bool last_collision_ball_ = false;     // the last sense_body reported us colliding with it
   Vec2 last_disp_rel_{0, 0};  // this cycle's dead-reckoned displacement, head frame
   double disp_head_ = 0;      // head used for it
   double view_angle_ = 120;

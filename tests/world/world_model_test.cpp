@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "physics/ball_model.h"
 #include "support/server_messages.h"
 
 namespace parallax::world {
@@ -80,6 +81,36 @@ TEST(WorldModel, UnseenBallInsideTheViewConeIsMovedOut) {
   wm.on_message(parse(s));
   const geom::Vec2 rel = wm.ball().pos - wm.self().pos;
   EXPECT_GT(std::fabs(geom::normalize_deg(geom::dir_deg(rel) - wm.self().head())), 59.0);
+}
+
+TEST(WorldModel, OurOwnKickMovesTheBallEstimateBeforeItIsSeenAgain) {
+  // The ball at rest 0.6 m ahead; we kick it (100, 0) and the next cycle brings no see: the
+  // estimate has the kick's velocity (rcssserver: accel = power * kick rate along the body,
+  // then the step and the decay), not a ball still at our feet.
+  const geom::Vec2 me(0.0, 0.0), ball(0.6, 0.0);
+  for (auto e : {Estimator::kBaseline, Estimator::kDenoiser}) {
+    WorldModel wm("Parallax", WorldModelConfig{e});
+    wm.on_message(parse("(init l 7 play_on)"));
+    for (int t = 1; t <= 4; ++t) {
+      wm.on_message(parse(sb(t)));
+      wm.on_message(parse(make_see(t, me, 0.0, ball)));
+      wm.on_commands_sent({});
+    }
+    ASSERT_TRUE(wm.ball_kickable());
+    const auto& sp = wm.game().server();
+    physics::PlayerState self;
+    self.pos = wm.self().pos;
+    self.body = wm.self().body;
+    const geom::Vec2 accel = physics::kick_accel(sp, wm.game().self_type(), self,
+                                                 physics::BallState{wm.ball().pos, wm.ball().vel}, 100.0, 0.0);
+    ASSERT_GT(accel.norm(), 1.0);
+    const geom::Vec2 before = wm.ball().pos;
+    wm.on_commands_sent({rcss::cmd::kick(100, 0)});
+    wm.on_message(parse(sb(5)));
+    EXPECT_NEAR(wm.ball().vel.x(), accel.x() * sp.ball_decay, 0.1) << static_cast<int>(e);
+    EXPECT_NEAR(wm.ball().pos.x(), before.x() + accel.x(), 0.15) << static_cast<int>(e);
+    EXPECT_FALSE(wm.ball_kickable());
+  }
 }
 
 TEST(WorldModel, CopiesAreIndependent) {
