@@ -12,6 +12,7 @@
 #include "tactics/defence.h"
 #include "tactics/on_ball.h"
 #include "tactics/skill_bridge.h"
+#include "tactics/support.h"
 
 namespace parallax::tactics {
 
@@ -34,6 +35,12 @@ constexpr double kTakerKeepAway = 2.5;
 // Half the view cone we count on when judging what the neck can bring into view: the v18
 // normal view is 120 degrees wide (player.cpp, change_view), less a margin.
 constexpr double kViewHalfSafe = 45.0;
+// A teammate this close to a ball moving away from him faster than this has just kicked it: a
+// pass is not his to chase (he would be the fastest to a slow pass he has just played).
+constexpr double kKickerRadius = 2.5;
+constexpr double kKickerBallSpeed = 0.8;
+// How long after his pass the passer leaves the ball to the others.
+constexpr int kPasserStandDown = 15;
 // The kick skill plans at most three kicks to give the ball its velocity.
 constexpr int kMaxKicks = 3;
 }  // namespace
@@ -75,6 +82,7 @@ int TeamDecision::teammates_ahead(int* my_cycles) const {
   for (std::size_t i = 0; i < situation_.rows.size(); ++i) {
     const auto& row = situation_.rows[i];
     if (!row.teammate || row.self || row.unum == 1) continue;  // the goalie stays home
+    if (row.unum != 0 && row.unum == passer_unum_) continue;  // his pass: not his to chase
     const int theirs = situation_.table.results()[i].cycles;
     if (theirs < 0) continue;
     // Ties go to the lower number so exactly one player goes.
@@ -84,6 +92,29 @@ int TeamDecision::teammates_ahead(int* my_cycles) const {
 }
 
 bool TeamDecision::i_am_fastest(int* my_cycles) const { return teammates_ahead(my_cycles) == 0; }
+
+void TeamDecision::remember_passer(const world::WorldModel& wm) {
+  const long now = wm.game().cycles_sensed();
+  const auto& path = situation_.table.path();
+  const Vec2 vel = path.size() > 1 ? Vec2(path[1] - path[0]) : Vec2::Zero();
+  if (wm.game().play_mode().kind != PlayModeKind::kPlayOn || now - passer_cycle_ > kPasserStandDown) passer_unum_ = 0;
+  if (passer_unum_ != 0) {  // a pass that comes back to him is his again
+    for (const auto& row : situation_.rows)
+      if (row.unum == passer_unum_ && row.teammate && vel.dot(row.state.pos - path[0]) > 0.0) passer_unum_ = 0;
+  }
+  for (const auto& row : situation_.rows) {
+    if (!row.teammate || row.self || row.unum == 0 || path.empty()) continue;
+    if (just_kicked_by(row.state.pos, path[0], vel)) {
+      passer_unum_ = row.unum;
+      passer_cycle_ = now;
+    }
+  }
+}
+
+bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel) {
+  const Vec2 away = ball - player;
+  return away.norm() < kKickerRadius && ball_vel.norm() > kKickerBallSpeed && ball_vel.dot(away) > 0.0;
+}
 
 std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) const {
   const auto& g = wm.game();
@@ -148,6 +179,7 @@ std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm, 
   if (auto c = decide_on_ball(wm, situation_, run_profiles_, set_play)) {
     events_.push_back(c->summary);
     const OnBallAction& a = c->search.chain.front();
+    if (a.kind == OnBallKind::kPass || a.kind == OnBallKind::kThrough) last_pass_cycle_ = now;
     if (a.kind != OnBallKind::kHold) {
       const Vec2 vel = geom::polar(a.speed, geom::dir_deg(a.target - wm.ball().pos));
       if (skills::plan_kick(make_skill_context(wm), vel).kicks.size() > 1) k = KickIntent{a.target, a.speed, now, 1};
@@ -255,7 +287,13 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
   if (auto t = tackle(wm)) return t;
   const Situation& s = situation_;
   int my_cycles = 0;
-  const bool fastest = i_am_fastest(&my_cycles);
+  bool fastest = i_am_fastest(&my_cycles);
+  // Our own pass on its way: the receiver goes for it, not we (every teammate leaves the passer
+  // out the same way), unless nobody else can get it.
+  if (fastest && goalie_mem_.last_kicker == Kicker::kSelf && g.cycles_sensed() - last_pass_cycle_ <= kPasserStandDown) {
+    for (std::size_t i = 0; i < s.rows.size(); ++i)
+      if (s.rows[i].teammate && !s.rows[i].self && s.rows[i].unum != 1 && s.table.results()[i].cycles >= 0) fastest = false;
+  }
   // The fastest of us goes for the ball, unless they have it clearly first: then the press
   // below decides who confronts the holder.
   if (fastest && (!s.they_win_ball || my_cycles <= s.their_cycles + 2)) return intercept(wm, my_cycles);
@@ -266,6 +304,17 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
         defence_target(s, g.unum(), formation_.slot(g.unum()).role, target, ball, my_cycles);
     if (d.take_ball) return intercept(wm, my_cycles);
     return move_to(wm, d.pos, d.urgent);
+  }
+  // A teammate has (or is getting) the ball: stand where a pass can reach us, ahead of the
+  // formation spot and off the lanes they block; always onside.
+  if (s.our_cycles >= 0 && g.unum() != 1) {
+    std::vector<Vec2> opps;
+    for (const auto& o : wm.opponents())
+      if (o.age <= 10) opps.push_back(o.pos);
+    const Vec2 ball_at = s.table.fastest_teammate() >= 0
+                             ? s.table.results()[static_cast<std::size_t>(s.table.fastest_teammate())].ball_pos
+                             : ball;
+    target = support_position(target, formation_.slot(g.unum()).role, ball_at, s.offside_line_x, opps);
   }
   // Stay onside: not beyond the second-last opponent or the ball, whichever is further.
   target.x() = std::min(target.x(), s.offside_line_x - 0.8);
@@ -338,6 +387,7 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
     mode_start_cycle_ = g.cycles_sensed();
   }
   situation_ = build_situation(wm, formation_);
+  remember_passer(wm);
   if (g.play_mode().kind != PlayModeKind::kPlayOn) {
     goalie_mem_.last_kicker = goalie_mem_.kicker_before_last = Kicker::kNone;
   } else if (const Kicker k = ball_toucher(wm); k != Kicker::kNone && k != goalie_mem_.last_kicker) {

@@ -17,6 +17,10 @@ namespace parallax::tactics {
 
 using geom::Vec2;
 
+// True when a player at `player` has just kicked the ball (at `ball`, moving at `ball_vel`):
+// it is close to him and moving away from him.
+bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel);
+
 class TeamDecision {
  public:
   explicit TeamDecision(Formation formation) : formation_(std::move(formation)) {}
@@ -66,6 +70,12 @@ class TeamDecision {
     int kicks_done = 0;
   };
   KickIntent kick_intent_;
+  long last_pass_cycle_ = -1000;  // when we last played a pass
+  // The teammate who has just passed (0: none) and when we saw it: he is left out of who goes
+  // for the ball while his pass travels, as he leaves it himself.
+  int passer_unum_ = 0;
+  long passer_cycle_ = -1000;
+  void remember_passer(const world::WorldModel& wm);
   std::vector<std::string> events_;
   long last_intercept_cycle_ = -1000;
   rcss::PlayMode last_mode_;
