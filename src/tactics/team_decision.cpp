@@ -10,6 +10,7 @@
 #include "skills/movement.h"
 #include "tactics/actions.h"
 #include "tactics/defence.h"
+#include "tactics/look.h"
 #include "tactics/on_ball.h"
 #include "tactics/skill_bridge.h"
 #include "tactics/support.h"
@@ -352,7 +353,16 @@ std::optional<rcss::Command> TeamDecision::neck_command(const world::WorldModel&
     body_next += moment / (1.0 + type.inertia_moment * self.vel.norm());
   }
   double want;
-  if (wm.ball().known() && wm.ball().age <= 12) {
+  const auto& sp = wm.game().server();
+  const bool ball_at_feet = wm.ball().known() && wm.ball().age <= 1 &&
+                            geom::dist(wm.ball().pos, self.pos) < sp.visible_distance - 0.5;
+  if (ball_at_feet && wm.game().play_mode().kind == PlayModeKind::kPlayOn) {
+    // The ball is seen anyway this close: look where the players we know least about are.
+    std::vector<Seen> players;
+    for (const auto* list : {&wm.teammates(), &wm.opponents()})
+      for (const auto& p : *list) players.push_back({p.pos, p.age});
+    want = scan_neck_angle(self.pos, body_next, players, kViewHalfSafe);
+  } else if (wm.ball().known() && wm.ball().age <= 12) {
     // Seen lately: look where it is, or where it is estimated to be. An estimate the cone should
     // have confirmed is moved out of the cone by the world model, so repeated looks search.
     want = geom::angle_diff_deg(geom::dir_deg(wm.ball().pos - self.pos), body_next);
