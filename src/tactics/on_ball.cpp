@@ -114,8 +114,8 @@ std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Si
     c.command = kick_to(wm, a.target, a.speed);
   }
   char buf[200];
-  std::snprintf(buf, sizeof buf, "onball time %d %s to (%.1f %.1f) speed %.2f chance %.2f value %.1f chain %zu evaluated %d",
-                g.time(), on_ball_kind_name(a.kind), a.target.x(), a.target.y(), a.speed, a.chance,
+  std::snprintf(buf, sizeof buf, "onball time %d %s to (%.1f %.1f) speed %.2f kicks %d chance %.2f value %.1f chain %zu evaluated %d",
+                g.time(), on_ball_kind_name(a.kind), a.target.x(), a.target.y(), a.speed, a.kicks, a.chance,
                 c.search.value, c.search.chain.size(), c.search.evaluated);
   c.summary = buf;
   return c;

@@ -213,14 +213,9 @@ std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel&
     const long waited = g.cycles_sensed() - mode_start_cycle_;
     const int wait = g.play_mode().kind == PlayModeKind::kKickOff ? 3 : kSetPlayWait;
     if (waited < wait) return face(wm, kTheirGoal);
-    // Our kick-off: a short pass from the centre is where HELIOS won the ball and scored
-    // within 160 cycles (median over 265 goals): kick it long into their half's corner, on the
-    // side with fewer opponents, so that they have to build up from deep.
-    if (g.play_mode().kind == PlayModeKind::kKickOff) {
-      int upper = 0, lower = 0;
-      for (const auto& o : wm.opponents()) (o.pos.y() >= 0 ? upper : lower) += o.pos.x() > 20.0;
-      return kick_to(wm, Vec2(42.0, upper <= lower ? 24.0 : -24.0), 3.0);
-    }
+    // Every restart kick, the kick-off included, is the chain search's (no dribble, no hold).
+    // The kick-off's fixed long kick into their half's corner was intercepted at once when an
+    // opponent stood near its line.
     return on_ball(wm, true);
   }
   if (auto c = go_to(wm, ball, 0.7, 100.0)) return c;
