@@ -28,53 +28,52 @@ const RunProfile& RunProfiles::of(const world::WorldModel& wm, const rcss::Playe
   return cache_.back().second;
 }
 
-RaceField race_field(const world::WorldModel& wm, const Situation& s, RunProfiles& profiles) {
+namespace {
+
+// What every row has from the world model and its type; the caller adds the rest.
+RacePlayer race_player(const world::WorldModel& wm, RunProfiles& profiles, const rcss::PlayerType& type,
+                       const Vec2& pos, const Vec2& vel, std::optional<double> body) {
+  RacePlayer p;
+  p.pos = pos;
+  p.vel = vel;
+  p.body = body;
+  p.run = &profiles.of(wm, type);
+  p.decay = type.player_decay;
+  p.inertia = type.inertia_moment;
+  p.control = type.kickable_area(wm.game().server());
+  return p;
+}
+
+std::optional<double> fresh_body(const world::PlayerState& p) {
+  return p.body && p.body_age <= 2 ? p.body : std::nullopt;
+}
+
+}  // namespace
+
+RaceField race_field(const world::WorldModel& wm, RunProfiles& profiles) {
   const auto& g = wm.game();
   const auto& sp = g.server();
   RaceField f;
   f.sp = &sp;
-  RacePlayer me;
-  me.pos = wm.self().pos;
-  me.vel = wm.self().vel;
-  me.body = wm.self().body;
-  me.run = &profiles.of(wm, g.self_type());
-  me.decay = g.self_type().player_decay;
-  me.inertia = g.self_type().inertia_moment;
-  me.control = g.self_type().kickable_area(sp);
+  RacePlayer me = race_player(wm, profiles, g.self_type(), wm.self().pos, wm.self().vel, wm.self().body);
   me.teammate = me.self = true;
   me.unum = g.unum();
   me.goalie = g.goalie();
   f.players.push_back(me);
   for (const auto& t : wm.teammates()) {
     if (t.age > kMaxMateAge) continue;
-    const auto* type = &g.player_type(g.our_type_id(t.unum));
-    RacePlayer p;
-    p.pos = t.pos;
-    p.vel = t.vel;
-    if (t.body && t.body_age <= 2) p.body = t.body;
-    p.run = &profiles.of(wm, *type);
-    p.decay = type->player_decay;
-    p.inertia = type->inertia_moment;
-    p.control = type->kickable_area(sp);
+    RacePlayer p = race_player(wm, profiles, g.player_type(g.our_type_id(t.unum)), t.pos, t.vel, fresh_body(t));
     p.uncertainty = std::min(kMaxMateUncertainty, t.pos_sigma);
     p.teammate = true;
     p.goalie = t.goalie;
     p.unum = t.unum;
-    p.offside = t.pos.x() > std::max(s.offside_line_x, wm.ball().pos.x());
     f.players.push_back(p);
   }
   for (const auto& o : wm.opponents()) {
     if (o.age > kMaxOppAge) continue;
-    const auto* type = &opponent_type(wm, o.unum);
-    RacePlayer p;
-    p.pos = o.pos;
-    p.vel = o.vel;
-    if (o.body && o.body_age <= 2) p.body = o.body;
-    p.run = &profiles.of(wm, *type);
-    p.decay = type->player_decay;
-    p.inertia = type->inertia_moment;
-    p.control = o.goalie && in_their_penalty_area(o.pos) ? physics::catchable_reach(sp, *type)
-                                                         : type->kickable_area(sp);
+    const auto& type = opponent_type(wm, o.unum);
+    RacePlayer p = race_player(wm, profiles, type, o.pos, o.vel, fresh_body(o));
+    if (o.goalie && in_their_penalty_area(o.pos)) p.control = physics::catchable_reach(sp, type);
     // Plan against the region he may be in: the estimate's error, grown while unseen.
     p.uncertainty = std::min(kMaxOppUncertainty, 2.0 * o.pos_sigma);
     p.goalie = o.goalie;
@@ -91,7 +90,7 @@ std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Si
                                            bool set_play, const ChainOptions& opt_in) {
   if (!wm.ball_kickable()) return std::nullopt;
   const auto& g = wm.game();
-  const RaceField field = race_field(wm, s, profiles);
+  const RaceField field = race_field(wm, profiles);
   HolderState root;
   root.holder = 0;
   root.ball = wm.ball().pos;
@@ -111,7 +110,13 @@ std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Si
     auto h = skills::hold_ball(ctx);
     c.command = h ? *h : face(wm, Vec2(52.5, 0.0));
   } else {
-    c.command = kick_to(wm, a.target, a.speed);
+    // The kick skill's plan, once: its first kick now, and how many it takes (a sequence of
+    // several is finished as chosen, see TeamDecision::KickIntent).
+    const Vec2 vel = geom::polar(a.speed, geom::dir_deg(a.target - root.ball));
+    const skills::KickPlan plan = skills::plan_kick(make_skill_context(wm), vel);
+    const auto first = plan.first();
+    c.command = first ? *first : kick_to(wm, a.target, a.speed);
+    c.kicks = static_cast<int>(plan.kicks.size());
   }
   char buf[200];
   std::snprintf(buf, sizeof buf, "onball time %d %s to (%.1f %.1f) speed %.2f kicks %d chance %.2f value %.1f chain %zu evaluated %d",

@@ -28,11 +28,13 @@ class RunProfiles {
 struct OnBallChoice {
   ChainResult search;
   rcss::Command command;
+  int kicks = 0;        // kicks the kick skill plans for it (0: a hold)
   std::string summary;  // for the event log
 };
 
-// The race field as the world model sees it (self first); `profiles` must outlive it.
-RaceField race_field(const world::WorldModel& wm, const Situation& s, RunProfiles& profiles);
+// The race field as the world model sees it (self first); `profiles` must outlive it. Who is
+// offside is worked out per holder by generate_actions.
+RaceField race_field(const world::WorldModel& wm, RunProfiles& profiles);
 
 // The decision with the ball kickable. `set_play`: a restart's taker (no dribble, no hold).
 std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Situation& s, RunProfiles& profiles,

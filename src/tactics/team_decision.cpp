@@ -181,10 +181,7 @@ std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm, 
     events_.push_back(c->summary);
     const OnBallAction& a = c->search.chain.front();
     if (a.kind == OnBallKind::kPass || a.kind == OnBallKind::kThrough) last_pass_cycle_ = now;
-    if (a.kind != OnBallKind::kHold) {
-      const Vec2 vel = geom::polar(a.speed, geom::dir_deg(a.target - wm.ball().pos));
-      if (skills::plan_kick(make_skill_context(wm), vel).kicks.size() > 1) k = KickIntent{a.target, a.speed, now, 1};
-    }
+    if (c->kicks > 1) k = KickIntent{a.target, a.speed, now, 1};
     return c->command;
   }
   // Nothing to choose from (a ball we cannot kick after all): towards their goal.

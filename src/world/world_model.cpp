@@ -189,9 +189,8 @@ void WorldModel::on_sense_body(const rcss::SenseBodyMsg& sb) {
   self_.pos_sigma = localizer_.sigma();
 
   // --- predict every track one cycle
-  last_collision_ball_ = sb.collision.ball;
   if (ball_filter_) {
-    ball_filter_->predict(ball_motion());
+    ball_filter_->predict(ball_motion(sb.collision.ball));
     ++ball_.age;
     ++ball_.vel_age;
   }
@@ -215,7 +214,7 @@ void WorldModel::on_sense_body(const rcss::SenseBodyMsg& sb) {
   refresh_public();
 }
 
-Motion WorldModel::ball_motion() const {
+Motion WorldModel::ball_motion(bool collided) const {
   Motion m;
   m.ball = true;
   m.decay = game_.server().ball_decay;
@@ -228,7 +227,7 @@ Motion WorldModel::ball_motion() const {
     for (const auto& t : *list) nearest = std::min(nearest, geom::dist(b, t.filter->pos()) - 0.5 * t.filter->pos_sigma());
   m.kickable = nearest < 1.6 || sent_kick_;
   m.accel = sent_kick_accel_;
-  m.collided = last_collision_ball_;
+  m.collided = collided;
   m.speed_max = game_.server().ball_speed_max;
   return m;
 }

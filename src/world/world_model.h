@@ -83,7 +83,8 @@ class WorldModel {
   void check_view_cone();
   void refresh_public();
   Sighting make_sighting(const rcss::Polar& rel) const;
-  Motion ball_motion() const;
+  // `collided`: this step's sense_body reports us colliding with the ball.
+  Motion ball_motion(bool collided = false) const;
   Motion player_motion(const Track& t) const;
   const ReachTable& reach(int type_id);
   const ReachTable* reach_ptr(int type_id) const;
@@ -108,7 +109,6 @@ class WorldModel {
   std::optional<double> sent_turn_, sent_neck_;
   bool sent_kick_ = false;
   std::optional<Vec2> sent_kick_accel_;  // our kick's push, for the next ball prediction
-  bool last_collision_ball_ = false;     // the last sense_body reported us colliding with it
   Vec2 last_disp_rel_{0, 0};  // this cycle's dead-reckoned displacement, head frame
   double disp_head_ = 0;      // head used for it
   double view_angle_ = 120;
