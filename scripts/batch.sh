@@ -41,6 +41,9 @@ Options:
       --match-timeout S      wall-clock limit per match (default: 1200 synch, 1500 real)
       --min-share X          a Parallax player must send exactly one body command in at least
                              this share of play-on cycles, from the server's .rcl (default 0.99)
+      --record               Parallax's processes record what they receive (start.sh --record)
+                             into the match directory's left/ or right/, the layout that
+                             scripts/denoise_report.sh MATCH_DIR reads
 Exit status: 0 when every match completed with no crash, no stall and every player at or above
 --min-share; 1 otherwise; 2 on a usage error.
 USAGE
@@ -128,7 +131,7 @@ udp_port_bound() {  # port: is some socket bound to this UDP port?
 
 run_match() {
   local id="" slot=1 base_port=20000 mode=synch out="" server="" server_opts="" sides=alternate
-  local team=Parallax opponent="" opponent_name="" bin_dir="" timeout="" min_share=0.99
+  local team=Parallax opponent="" opponent_name="" bin_dir="" timeout="" min_share=0.99 record=no
   while [ $# -gt 0 ]; do
     case "$1" in
       --id) id="$2"; shift ;;
@@ -145,6 +148,7 @@ run_match() {
       --bin-dir) bin_dir="$2"; shift ;;
       --match-timeout) timeout="$2"; shift ;;
       --min-share) min_share="$2"; shift ;;
+      --record) record="$2"; shift ;;
       *) echo "batch.sh --run-match: unknown option $1" >&2; exit 2 ;;
     esac
     shift
@@ -191,10 +195,14 @@ run_match() {
   local spid=$!
   for _ in $(seq 50); do udp_port_bound "$port" && break; sleep 0.1; done
 
+  local rec=()
+  if [ "$record" = yes ]; then
+    if $ours_left; then rec=(--record "$mdir/left"); else rec=(--record "$mdir/right"); fi
+  fi
   start_parallax() {
     PARALLAX_BATCH_MATCH="$marker" PARALLAX_BIN_DIR="$bin_dir" PARALLAX_RUN_DIR="$mdir/run" \
       "$root/start.sh" -h 127.0.0.1 -p "$port" -t "$team" --log-dir "$mdir/parallax" \
-      >"$mdir/parallax-start.log" 2>&1 </dev/null
+      "${rec[@]}" >"$mdir/parallax-start.log" 2>&1 </dev/null
   }
   start_opponent() {
     local name=()
@@ -309,7 +317,7 @@ esac
 
 opponent="" opponent_name="" matches=10 jobs=1 mode=synch base_port=20000 out="" csv=""
 server="${RCSSSERVER:-}" server_opts="" sides=alternate team=Parallax bin_dir="${PARALLAX_BIN_DIR:-}"
-sshloginfile="" timeout="" min_share=0.99
+sshloginfile="" timeout="" min_share=0.99 record=no
 need() { [ $# -ge 2 ] || die_usage "$1 needs a value"; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -330,6 +338,7 @@ while [ $# -gt 0 ]; do
     --sshloginfile) need "$@"; sshloginfile="$2"; shift ;;
     --match-timeout) need "$@"; timeout="$2"; shift ;;
     --min-share) need "$@"; min_share="$2"; shift ;;
+    --record) record=yes ;;
     *) die_usage "unknown option '$1'" ;;
   esac
   shift
@@ -382,7 +391,7 @@ parallel --will-cite -q -j "$jobs" --joblog "$out/joblog" "${remote[@]}" \
   "$self" --run-match --id {} --slot {%} --base-port "$base_port" --mode "$mode" --out "$out" \
   --server "$server" --server-opts "$server_opts" --sides "$sides" --teamname "$team" \
   --opponent "$opponent" --opponent-name "$opponent_name" --bin-dir "$bin_dir" \
-  --match-timeout "${timeout:-}" --min-share "$min_share" ::: $(seq 1 "$matches") |
+  --match-timeout "${timeout:-}" --min-share "$min_share" --record "$record" ::: $(seq 1 "$matches") |
   sort -t, -k1,1n >>"$csv" || true
 echo "batch: results in $csv" >&2
 status=0
