@@ -37,7 +37,10 @@ struct BallState {
   double seen_dist = 0; // distance at the last sighting
   Vec2 seen_pos{0, 0};  // where it was last seen
   double pos_sigma = 1; // 1-sigma position error per axis
+  int heard_age = 1000; // cycles since a teammate told us where it is
   bool known() const { return age < 1000; }
+  // Cycles since we last learned where it is, by seeing it or by hearing it.
+  int info_age() const { return age < heard_age ? age : heard_age; }
 };
 
 struct PlayerState {

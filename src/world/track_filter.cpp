@@ -78,6 +78,13 @@ class BaselineFilter final : public TrackFilter {
   void relocate(const Vec2& pos, double) override {
     if (finite(pos)) pos_ = pos;
   }
+  void place(const Vec2& pos, double sigma) override {
+    if (!finite(pos)) return;
+    pos_ = last_seen_ = pos;
+    vel_ = Vec2(0, 0);
+    since_seen_ = 0;
+    region_ = ConvexPolygon::circle(pos, 2.0 * sigma + 0.01, 8);
+  }
   Vec2 pos() const override { return pos_; }
   Vec2 vel() const override { return vel_; }
   double pos_sigma() const override { return 0.1 + 0.5 * since_seen_; }
@@ -110,6 +117,10 @@ Matrix2d axis_cov(const Vec2& dir, double s_along, double s_across) {
   const Vec2 u = dir / n, v(-u.y(), u.x());
   return s_along * s_along * u * u.transpose() + s_across * s_across * v * v.transpose();
 }
+
+// A heard position further than this (squared Mahalanobis) from the prediction replaces it.
+constexpr double kHeardGate = 16.0;
+constexpr double kHeardVelSigma = 0.08;  // m/cycle: a speaker's velocity estimate and the codec
 
 class DenoiserFilter final : public TrackFilter {
  public:
@@ -211,16 +222,35 @@ class DenoiserFilter final : public TrackFilter {
     anchor(sector.intersect(domain).empty() ? sector : domain);
   }
 
+  // A heard position is a region too (a disc of the speaker's error and the codec's step): a
+  // prediction it agrees with is narrowed by it (Kalman), one it contradicts (the ball was
+  // kicked out of sight, or we lost it) is dropped for it. The region then starts from it.
   void hear(const Vec2& pos, double sigma, const std::optional<Vec2>& vel) override {
     if (!finite(pos) || !(sigma > 0)) return;
+    const Vec2 innov = pos - x_.head<2>();
+    const Matrix2d S = P_.block<2, 2>(0, 0) + Matrix2d::Identity() * sigma * sigma;
+    const std::optional<Vec2> v =
+        vel && finite(*vel) ? std::optional<Vec2>(ball_ ? *vel : Vec2(*vel / std::max(0.05, decay_))) : std::nullopt;
+    if (innov.dot(S.inverse() * innov) > kHeardGate) {
+      place(pos, sigma);
+      if (v) x_.tail<2>() = *v;
+      P_.block<2, 2>(2, 2) = Matrix2d::Identity() * (v ? kHeardVelSigma * kHeardVelSigma : ball_ ? 1.0 : 0.36);
+      return;
+    }
     Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
     H.block<2, 2>(0, 0) = Matrix2d::Identity();
-    const Matrix2d S = H * P_ * H.transpose() + Matrix2d::Identity() * sigma * sigma;
     const Eigen::Matrix<double, 4, 2> K = P_ * H.transpose() * S.inverse();
-    x_ += K * (pos - x_.head<2>());
+    x_ += K * innov;
     P_ -= K * H * P_;
-    if (vel && finite(*vel)) x_.tail<2>() = ball_ ? *vel : Vec2(*vel / std::max(0.05, decay_));
+    if (v) {  // the speaker's velocity: sharper than ours unless we saw it ourselves
+      const Matrix2d Sv = P_.block<2, 2>(2, 2) + Matrix2d::Identity() * kHeardVelSigma * kHeardVelSigma;
+      const Eigen::Matrix<double, 4, 2> Kv = P_.block<4, 2>(0, 2) * Sv.inverse();
+      x_ += Kv * (*v - x_.tail<2>());
+      P_ -= Kv * P_.block<2, 4>(2, 0);
+    }
     guard();
+    const double r = 2.5 * std::sqrt(std::max(1e-6, 0.5 * P_.block<2, 2>(0, 0).trace())) + 0.05;
+    anchor(ConvexPolygon::circle(x_.head<2>(), r, 8));
   }
 
   void relocate(const Vec2& pos, double sigma) override {
@@ -230,6 +260,16 @@ class DenoiserFilter final : public TrackFilter {
     P_.block<2, 2>(0, 0) += Matrix2d::Identity() * sigma * sigma;
     region_ = region_.translated(shift);
     guard();
+  }
+
+  void place(const Vec2& pos, double sigma) override {
+    if (!finite(pos) || !(sigma >= 0)) return;
+    x_ << pos.x(), pos.y(), 0.0, 0.0;
+    P_ = Mat4::Zero();
+    P_.block<2, 2>(0, 0) = Matrix2d::Identity() * (sigma * sigma + 1e-4);
+    P_.block<2, 2>(2, 2) = Matrix2d::Identity() * 1e-4;
+    guard();
+    anchor(ConvexPolygon::circle(pos, 2.0 * sigma + 0.01, 8));
   }
 
   Vec2 pos() const override { return x_.head<2>(); }

@@ -57,6 +57,9 @@ class TrackFilter {
   virtual void hear(const geom::Vec2& pos, double sigma, const std::optional<geom::Vec2>& vel) = 0;
   // Move the estimate (e.g. out of the view cone where the object was not seen).
   virtual void relocate(const geom::Vec2& pos, double sigma) = 0;
+  // Start again from a known spot at rest (the referee placed the ball there), its 1-sigma
+  // error per axis: what was known before no longer applies.
+  virtual void place(const geom::Vec2& pos, double sigma) = 0;
 
   virtual geom::Vec2 pos() const = 0;
   virtual geom::Vec2 vel() const = 0;  // post-decay velocity, as the server prints it

@@ -7,6 +7,7 @@
 
 #include "physics/ball_model.h"
 #include "rcss/sexp.h"
+#include "world/referee_ball.h"
 
 namespace parallax::world {
 
@@ -75,14 +76,51 @@ void WorldModel::on_message(const rcss::Message& msg) {
   } else if (auto* see = std::get_if<rcss::SeeMsg>(&msg)) {
     on_see(*see);
   }
+  if (auto* h = std::get_if<rcss::HearMsg>(&msg); h && h->sender == rcss::HearSender::kReferee) {
+    // "goalie_catch_ball_l": the free kick that follows is his, with the ball in his hands.
+    const std::string prefix = "goalie_catch_ball_";
+    if (h->text.rfind(prefix, 0) == 0) catch_side_ = rcss::parse_side(h->text.substr(prefix.size()));
+  }
   if (mode_changed) {
     const auto kind = game_.play_mode().kind;
-    if (kind == rcss::PlayModeKind::kBeforeKickOff) {
-      // At a kick-off everyone is refreshed and may be moved by the referee.
-      self_.recovery = 1.0;
-      if (ball_filter_) ball_filter_->relocate(Vec2(0, 0), 1.0);
+    // At a kick-off everyone is refreshed.
+    if (kind == rcss::PlayModeKind::kBeforeKickOff) self_.recovery = 1.0;
+    follow_referee();
+    if (kind != rcss::PlayModeKind::kFreeKick && kind != rcss::PlayModeKind::kGoalieCatchBall) catch_side_.reset();
+  }
+}
+
+void WorldModel::follow_referee() {
+  if (!ball_filter_) return;
+  PlacementInput in;
+  in.mode = game_.play_mode();
+  in.our_side = game_.side();
+  in.estimate = ball_filter_->pos();
+  in.estimate_sigma = ball_filter_->pos_sigma();
+  in.corner_margin = game_.server().ckick_margin;
+  in.ball_size = game_.server().ball_size;
+  if (catch_side_ && in.mode.kind == rcss::PlayModeKind::kFreeKick && in.mode.side == catch_side_) {
+    if (*catch_side_ == game_.side() && game_.goalie()) {
+      in.catcher_pos = self_.pos;
+      in.catcher_body = self_.body;
+    } else {
+      // Their goalie (or ours, seen from a field player): the goalie track, else the ball stays.
+      for (const auto& t : *catch_side_ == game_.side() ? mates_ : opps_)
+        if (t.state.goalie && t.state.age < 10) {
+          in.catcher_pos = t.filter->pos();
+          if (t.state.body) in.catcher_body = *t.state.body;
+        }
     }
   }
+  if (const auto p = referee_ball_placement(in)) {
+    ball_filter_->place(p->pos, p->sigma);
+    ball_.age = std::min(ball_.age, 1);
+    ball_.vel_age = std::min(ball_.vel_age, 1);
+  } else if (ball_at_rest(in.mode.kind)) {
+    // Kept where it is believed, but at rest.
+    ball_filter_->place(in.estimate, std::max(in.estimate_sigma, 0.1));
+  }
+  refresh_public();
 }
 
 void WorldModel::on_commands_sent(const std::vector<rcss::Command>& cmds) {
@@ -193,6 +231,7 @@ void WorldModel::on_sense_body(const rcss::SenseBodyMsg& sb) {
     ball_filter_->predict(ball_motion(sb.collision.ball));
     ++ball_.age;
     ++ball_.vel_age;
+    if (ball_.heard_age < 1000) ++ball_.heard_age;
   }
   for (auto* list : {&mates_, &opps_}) {
     for (auto& t : *list) {
@@ -452,29 +491,71 @@ void WorldModel::hear_ball(const Vec2& pos, double sigma, const std::optional<Ve
   }
   ball_filter_->hear(pos, sigma, vel);
   if (ball_.age >= 1000) ball_.age = 999;
+  ball_.heard_age = 0;
   refresh_public();
+}
+
+void WorldModel::hear_pass(int receiver) {
+  if (receiver < 1 || receiver > 11) return;
+  heard_pass_receiver_ = receiver;
+  heard_pass_cycle_ = game_.cycles_sensed();
+}
+
+std::optional<int> WorldModel::heard_pass_receiver(int max_age) const {
+  if (heard_pass_receiver_ == 0 || game_.cycles_sensed() - heard_pass_cycle_ > max_age) return std::nullopt;
+  return heard_pass_receiver_;
+}
+
+WorldModel::BallNext WorldModel::ball_next() const {
+  const auto& sp = game_.server();
+  Vec2 v = ball_.vel;
+  if (sent_kick_accel_) {
+    v += *sent_kick_accel_;
+    if (v.norm() > sp.ball_speed_max) v *= sp.ball_speed_max / v.norm();
+  }
+  BallNext n;
+  n.pos = ball_.pos + v;
+  n.vel = v * sp.ball_decay;
+  return n;
 }
 
 void WorldModel::hear_player(bool teammate, int unum, const Vec2& pos, double sigma) {
   if (!finite(pos) || !(sigma > 0) || unum < 1 || unum > 11) return;
   auto& list = teammate ? mates_ : opps_;
-  for (auto& t : list) {
-    if (t.state.unum != unum) continue;
-    t.filter->hear(pos, sigma, std::nullopt);
-    refresh_public();
-    return;
+  Track* track = nullptr;
+  for (auto& t : list)
+    if (t.state.unum == unum) track = &t;
+  if (!track) {
+    // An anonymous track close by was probably this player (seen too far to read his number).
+    double best = 1e9;
+    for (auto& t : list) {
+      const double d = geom::dist(t.filter->pos(), pos);
+      if (t.state.unum == 0 && d < 3.0 + 2.0 * t.filter->pos_sigma() && d < best) best = d, track = &t;
+    }
+    if (track) track->state.unum = unum;
   }
-  Track t;
-  t.state.teammate = teammate;
-  t.state.unum = unum;
-  t.state.age = 1;
-  Sighting s;
-  s.origin = pos;
-  s.band = Band{0, sigma};
-  s.dir_halfwidth = 179;
-  t.filter = make_filter(config_.estimator, s, player_motion(t));
-  t.filter->hear(pos, sigma, std::nullopt);
-  list.push_back(std::move(t));
+  if (track) {
+    track->filter->hear(pos, sigma, std::nullopt);
+  } else {
+    Track t;
+    t.state.teammate = teammate;
+    t.state.unum = unum;
+    Sighting s;
+    s.origin = pos;
+    s.band = Band{0, sigma};
+    s.dir_halfwidth = 179;
+    t.filter = make_filter(config_.estimator, s, player_motion(t));
+    t.filter->hear(pos, sigma, std::nullopt);
+    list.push_back(std::move(t));
+    track = &list.back();
+  }
+  // What we were told is as good as a look from afar: the track counts as fresh.
+  track->state.age = std::min(track->state.age, 1);
+  // Other anonymous tracks right there were this player too.
+  const Vec2 at = track->filter->pos();
+  list.erase(std::remove_if(list.begin(), list.end(),
+                            [&](const Track& t) { return t.state.unum == 0 && geom::dist(t.filter->pos(), at) < 2.0; }),
+             list.end());
   refresh_public();
 }
 

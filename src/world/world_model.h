@@ -38,6 +38,18 @@ class WorldModel {
   // Communication hooks: a heard ball or player position (our frame) with its 1-sigma error.
   void hear_ball(const Vec2& pos, double sigma, const std::optional<Vec2>& vel = std::nullopt);
   void hear_player(bool teammate, int unum, const Vec2& pos, double sigma);
+  // A teammate announced a pass to `receiver` (heard this cycle).
+  void hear_pass(int receiver);
+  // The receiver of a pass heard in the last `max_age` cycles of play, if any.
+  std::optional<int> heard_pass_receiver(int max_age = 15) const;
+  // The ball's state at the next cycle as the server will step it, with the kick we sent this
+  // cycle (what we tell teammates: they hear it then).
+  struct BallNext {
+    Vec2 pos{0, 0}, vel{0, 0};
+  };
+  BallNext ball_next() const;
+  // True when the commands sent this cycle include a kick.
+  bool kicked_now() const { return sent_kick_; }
 
   const WorldModelConfig& config() const { return config_; }
   const GameState& game() const { return game_; }
@@ -81,6 +93,8 @@ class WorldModel {
   void update_ball(const rcss::SeeMsg& see);
   void update_players(const rcss::SeeMsg& see);
   void check_view_cone();
+  // The referee moved the ball (a restart): move the estimate with it.
+  void follow_referee();
   void refresh_public();
   Sighting make_sighting(const rcss::Polar& rel) const;
   // `collided`: this step's sense_body reports us colliding with the ball.
@@ -112,6 +126,9 @@ class WorldModel {
   Vec2 last_disp_rel_{0, 0};  // this cycle's dead-reckoned displacement, head frame
   double disp_head_ = 0;      // head used for it
   double view_angle_ = 120;
+  std::optional<rcss::Side> catch_side_;  // a goalie of this side caught the ball
+  int heard_pass_receiver_ = 0;
+  long heard_pass_cycle_ = -1000;
 };
 
 }  // namespace parallax::world
