@@ -117,6 +117,11 @@ std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Si
     const auto first = plan.first();
     c.command = first ? *first : kick_to(wm, a.target, a.speed);
     c.kicks = static_cast<int>(plan.kicks.size());
+    if (a.kind != OnBallKind::kDribble && a.kind != OnBallKind::kShot && a.next_holder > 0 &&
+        a.next_holder < static_cast<int>(field.players.size())) {
+      const RacePlayer& r = field.players[static_cast<std::size_t>(a.next_holder)];
+      if (r.teammate && !r.self) c.receiver_unum = r.unum;
+    }
   }
   char buf[200];
   std::snprintf(buf, sizeof buf, "onball time %d %s to (%.1f %.1f) speed %.2f kicks %d chance %.2f value %.1f chain %zu evaluated %d",

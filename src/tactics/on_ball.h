@@ -29,6 +29,7 @@ struct OnBallChoice {
   ChainResult search;
   rcss::Command command;
   int kicks = 0;        // kicks the kick skill plans for it (0: a hold)
+  int receiver_unum = 0;  // the teammate the search expects to get the ball (0: none or us)
   std::string summary;  // for the event log
 };
 

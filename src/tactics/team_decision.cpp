@@ -40,6 +40,8 @@ constexpr double kViewHalfSafe = 45.0;
 // pass is not his to chase (he would be the fastest to a slow pass he has just played).
 constexpr double kKickerRadius = 2.5;
 constexpr double kKickerBallSpeed = 0.8;
+// Cycles of head start the announced receiver of a pass gets in who goes for the ball.
+constexpr int kAnnouncedLead = 2;
 // How long after his pass the passer leaves the ball to the others.
 constexpr int kPasserStandDown = 15;
 // The kick skill plans at most three kicks to give the ball its velocity.
@@ -79,15 +81,19 @@ int TeamDecision::teammates_ahead(int* my_cycles) const {
   const int mine = situation_.table.results()[static_cast<std::size_t>(self)].cycles;
   if (my_cycles) *my_cycles = mine;
   if (mine < 0) return -1;
+  // The receiver a teammate announced for his pass goes for it unless another is clearly faster.
+  auto announced = [&](int unum, int cycles) { return unum != 0 && unum == heard_receiver_ ? cycles - kAnnouncedLead : cycles; };
+  const int my_rank = announced(situation_.rows[static_cast<std::size_t>(self)].unum, mine);
   int ahead = 0;
   for (std::size_t i = 0; i < situation_.rows.size(); ++i) {
     const auto& row = situation_.rows[i];
     if (!row.teammate || row.self || row.unum == 1) continue;  // the goalie stays home
     if (row.unum != 0 && row.unum == passer_unum_) continue;  // his pass: not his to chase
-    const int theirs = situation_.table.results()[i].cycles;
-    if (theirs < 0) continue;
+    const int raw = situation_.table.results()[i].cycles;
+    if (raw < 0) continue;
+    const int theirs = announced(row.unum, raw);
     // Ties go to the lower number so exactly one player goes.
-    if (theirs < mine || (theirs == mine && row.unum != 0 && row.unum < situation_.rows[0].unum)) ++ahead;
+    if (theirs < my_rank || (theirs == my_rank && row.unum != 0 && row.unum < situation_.rows[0].unum)) ++ahead;
   }
   return ahead;
 }
@@ -165,8 +171,8 @@ std::optional<rcss::Command> TeamDecision::before_kick_off(const world::WorldMod
   Vec2 target = formation_.kickoff_position(wm.game().unum(), ours);
   if (geom::dist(wm.self().pos, target) > 1.0 || !wm.self().localized)
     return cmd::move(target.x(), target.y());
-  if (wm.ball().known() && wm.ball().age < 10) return face(wm, wm.ball().pos);
-  return cmd::turn(60);  // look around until the ball is found
+  // The kick-off is on the centre spot, wherever the ball is now (after a goal, in a net).
+  return face(wm, Vec2(0.0, 0.0));
 }
 
 std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm, bool set_play) {
@@ -175,13 +181,15 @@ std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm, 
   if (k.last_cycle == now - 1 && k.kicks_done < kMaxKicks) {  // finish the kick under way
     k.last_cycle = now;
     ++k.kicks_done;
+    pass_receiver_ = k.receiver;
     return kick_to(wm, k.target, k.speed);
   }
   if (auto c = decide_on_ball(wm, situation_, run_profiles_, set_play)) {
     events_.push_back(c->summary);
     const OnBallAction& a = c->search.chain.front();
     if (a.kind == OnBallKind::kPass || a.kind == OnBallKind::kThrough) last_pass_cycle_ = now;
-    if (c->kicks > 1) k = KickIntent{a.target, a.speed, now, 1};
+    if (c->kicks > 1) k = KickIntent{a.target, a.speed, now, 1, c->receiver_unum};
+    pass_receiver_ = c->receiver_unum;
     return c->command;
   }
   // Nothing to choose from (a ball we cannot kick after all): towards their goal.
@@ -321,7 +329,8 @@ std::optional<rcss::Command> TeamDecision::body_command(const world::WorldModel&
     return before_kick_off(wm);
   if (kind == PlayModeKind::kTimeOver) return std::nullopt;
   if (!wm.self().localized) return cmd::turn(60);
-  if (!wm.ball().known() || wm.ball().age > 20) return cmd::turn(60);
+  // Lost (neither seen nor heard of lately): look round for it.
+  if (!wm.ball().known() || wm.ball().info_age() > 20) return cmd::turn(60);
   if (wm.ball().age > 6) {
     // Lost for a while and estimated behind us, beyond what the neck can bring into view: turn
     // the body towards the estimate (the view cone moves a wrong estimate on, so this searches).
@@ -354,7 +363,7 @@ std::optional<rcss::Command> TeamDecision::neck_command(const world::WorldModel&
     for (const auto* list : {&wm.teammates(), &wm.opponents()})
       for (const auto& p : *list) players.push_back({p.pos, p.age});
     want = scan_neck_angle(self.pos, body_next, players, kViewHalfSafe);
-  } else if (wm.ball().known() && wm.ball().age <= 12) {
+  } else if (wm.ball().known() && wm.ball().info_age() <= 12) {
     // Seen lately: look where it is, or where it is estimated to be. An estimate the cone should
     // have confirmed is moved out of the cone by the world model, so repeated looks search.
     want = geom::angle_diff_deg(geom::dir_deg(wm.ball().pos - self.pos), body_next);
@@ -389,6 +398,8 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
     mode_start_cycle_ = g.cycles_sensed();
   }
   situation_ = build_situation(wm, formation_);
+  pass_receiver_ = 0;
+  heard_receiver_ = wm.heard_pass_receiver(kPasserStandDown).value_or(0);
   remember_passer(wm);
   if (g.play_mode().kind != PlayModeKind::kPlayOn) {
     goalie_mem_.last_kicker = goalie_mem_.kicker_before_last = Kicker::kNone;

@@ -28,6 +28,8 @@ class TeamDecision {
   std::vector<rcss::Command> decide(const world::WorldModel& wm);
   // Notable decisions since the last call (e.g. "intercept time T predicted N"), for the log.
   std::vector<std::string> take_events() { return std::move(events_); }
+  // The teammate this cycle's kick passes to (0: no pass kicked this cycle), for the say.
+  int pass_receiver() const { return pass_receiver_; }
 
  private:
   std::optional<rcss::Command> body_command(const world::WorldModel& wm);
@@ -68,7 +70,12 @@ class TeamDecision {
     double speed = 0.0;
     long last_cycle = -1000;
     int kicks_done = 0;
+    int receiver = 0;  // unum of the pass's receiver, 0 for none
   };
+  int pass_receiver_ = 0;
+  int heard_receiver_ = 0;
+  DefenceTask last_defence_task_ = DefenceTask::kZone;  // for the log: the task last logged
+  int last_marked_ = -1;  // the receiver of a teammate's pass we heard of lately (0: none)
   KickIntent kick_intent_;
   long last_pass_cycle_ = -1000;  // when we last played a pass
   // The teammate who has just passed (0: none) and when we saw it: he is left out of who goes
