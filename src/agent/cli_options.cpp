@@ -77,6 +77,8 @@ ParsedOptions parse_player_options(const std::vector<std::string>& args) {
       ("formation", po::value(&o.formation_file), "formation file (default: built-in 4-3-3)")
       ("estimator", po::value(&o.estimator)->default_value("denoiser"),
        "world-model estimator: denoiser or baseline")
+      ("say", po::value(&o.say)->default_value(true),
+       "say the ball and players to teammates and use what they say (true or false)")
       ("see-wait-ms", po::value(&o.clock.see_wait_ms)->default_value(40),
        "real time: longest wait for a see that is due this cycle")
       ("hear-wait-ms", po::value(&o.clock.hear_wait_ms)->default_value(5),

@@ -13,8 +13,9 @@ namespace parallax::agent {
 
 class PlayerAgent {
  public:
-  PlayerAgent(world::WorldModel world, tactics::Formation formation)
-      : world_(std::move(world)), decision_(std::move(formation)) {}
+  // `communicate`: say what we know each cycle and apply what teammates say (comm/).
+  PlayerAgent(world::WorldModel world, tactics::Formation formation, bool communicate = true)
+      : world_(std::move(world)), decision_(std::move(formation)), communicate_(communicate) {}
 
   void on_message(const rcss::Message& msg);
   // This cycle's commands (at most one body command), already noted in the world model.
@@ -32,6 +33,8 @@ class PlayerAgent {
   world::WorldModel world_;
   tactics::TeamDecision decision_;
   int see_interval_ = 2;
+  bool communicate_ = true;
+  int attention_ = 0;  // the teammate we attend to (0: none)
 };
 
 // Keeps the first body command and drops the others: the server would ignore them anyway, and

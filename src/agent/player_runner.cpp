@@ -17,7 +17,7 @@ class PlayerRunner {
   PlayerRunner(const PlayerOptions& opts, tactics::Formation formation)
       : opts_(opts),
         session_(opts.session, init_command(opts)),
-        agent_(world::WorldModel(opts.team, world_config(opts)), std::move(formation)),
+        agent_(world::WorldModel(opts.team, world_config(opts)), std::move(formation), opts.say),
         clock_(opts.clock),
         timer_(session_.io()),
         recorder_(opts.record_dir, opts.team) {

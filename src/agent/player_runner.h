@@ -18,6 +18,7 @@ struct PlayerOptions {
   std::string formation_file;  // empty: the built-in formation
   std::string record_dir;      // empty: no recording
   std::string estimator = "denoiser";
+  bool say = true;  // talk to teammates and listen to them (comm/)
   DecisionClockConfig clock;
   bool verbose = false;
 };

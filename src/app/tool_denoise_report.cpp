@@ -13,7 +13,9 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::cerr << "usage: parallax_denoise_report MATCH_DIR [JSON_OUT]\n"
                  "  env DUMP=FILE writes every scored estimate as side,unum,cycle,estimator,object,x,y\n"
-                 "  env PLAYERS=N replays only the first N players of each side\n";
+                 "  env PLAYERS=N replays only the first N players of each side\n"
+                 "  env ESTIMATOR=baseline|denoiser replays with that estimator only\n"
+                 "  env HEAR=1 applies teammates' says (Parallax's own recordings only)\n";
     return 2;
   }
   replay::ReplayOptions opt;
@@ -24,6 +26,7 @@ int main(int argc, char** argv) {
     if (s == "baseline") opt.estimators = {world::Estimator::kBaseline};
     if (s == "denoiser") opt.estimators = {world::Estimator::kDenoiser};
   }
+  if (const char* h = std::getenv("HEAR")) opt.hear_says = std::string(h) == "1";
   opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
     const auto report = replay::replay_match(argv[1], opt);

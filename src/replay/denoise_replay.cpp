@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "comm/hearing.h"
 #include "rcss/commands.h"
 #include "rcss/parser.h"
 #include "replay/gz_line_reader.h"
@@ -32,8 +33,10 @@ ErrorStats summarize(std::vector<float> e) {
   s.n = static_cast<long>(e.size());
   if (e.empty()) return s;
   double sum = 0;
-  for (float v : e) sum += v;
+  long over = 0;
+  for (float v : e) sum += v, over += v > 5.0f;
   s.mean = sum / e.size();
+  s.over5 = static_cast<double>(over) / e.size();
   auto at = [&](double q) {
     const std::size_t k = std::min(e.size() - 1, static_cast<std::size_t>(q * (e.size() - 1) + 0.5));
     std::nth_element(e.begin(), e.begin() + k, e.end());
@@ -53,7 +56,7 @@ void ClassErrors::append(const ClassErrors& o) {
 }
 
 void EstimatorErrors::append(const EstimatorErrors& o) {
-  for (int i = 0; i < 4; ++i) classes[i].append(o.classes[i]);
+  for (int i = 0; i < kClassCount; ++i) classes[i].append(o.classes[i]);
 }
 
 const char* estimator_name(world::Estimator e) {
@@ -131,7 +134,7 @@ struct Job {
   std::string dump;
 };
 
-void run_job(Job& job, const Truth& truth, const CommandLog* commands, bool want_dump) {
+void run_job(Job& job, const Truth& truth, const CommandLog* commands, bool want_dump, bool hear_says) {
   const Observer& o = *job.obs;
   world::WorldModelConfig cfg;
   cfg.estimator = job.est;
@@ -171,7 +174,7 @@ void run_job(Job& job, const Truth& truth, const CommandLog* commands, bool want
       } else if (cls != 0 && t - last_seen[obj] >= 1 && t - last_seen[obj] <= 3) {
         c.recent.push_back(err);
       }
-      if (want_dump) {
+      if (want_dump && name) {
         dump << o.side << ',' << o.unum << ',' << t << ',' << estimator_name(job.est) << ',' << name;
         if (num) dump << num;
         dump << ',' << est.x() << ',' << est.y() << '\n';
@@ -187,7 +190,9 @@ void run_job(Job& job, const Truth& truth, const CommandLog* commands, bool want
     for (const auto& p : wm.opponents()) {
       if (p.unum < 1 || p.unum > 11) continue;
       const RcgPlayer& tp = show.players[RcgShow::index(other, p.unum)];
-      if (tp.enabled()) add(3, 11 + p.unum, p.pos, tp.pos, "o", p.unum);
+      if (!tp.enabled()) continue;
+      add(3, 11 + p.unum, p.pos, tp.pos, "o", p.unum);
+      if ((tp.pos - show.ball.pos).norm() < 20.0) add(4, 11 + p.unum, p.pos, tp.pos, nullptr, p.unum);
     }
   };
 
@@ -221,6 +226,9 @@ void run_job(Job& job, const Truth& truth, const CommandLog* commands, bool want
       }
     }
     wm.on_message(msg);
+    // What teammates said reaches the world model as in the live player (agent/player_agent).
+    if (hear_says)
+      if (const auto* h = std::get_if<rcss::HearMsg>(&msg)) comm::apply_heard(*h, wm);
   }
   if (have_cycle) score(cur_time);
   job.dump = dump.str();
@@ -263,7 +271,7 @@ ReplayReport replay_match(const std::string& match_dir, const ReplayOptions& opt
   auto worker = [&] {
     for (std::size_t i; (i = next++) < jobs.size();) {
       const auto it = commands.find({jobs[i].obs->team, jobs[i].obs->unum});
-      run_job(jobs[i], truth, it == commands.end() ? nullptr : &it->second, want_dump);
+      run_job(jobs[i], truth, it == commands.end() ? nullptr : &it->second, want_dump, opt.hear_says);
     }
   };
   std::vector<std::thread> pool;
@@ -288,28 +296,30 @@ void print_table(const ReplayReport& r, std::ostream& out) {
   out << std::fixed << std::setprecision(3);
   out << std::left << std::setw(10) << "estimator" << std::setw(11) << "class" << std::right
       << std::setw(9) << "seen n" << std::setw(8) << "mean" << std::setw(8) << "median" << std::setw(8)
-      << "p90" << std::setw(8) << "recent" << std::setw(8) << "all";
+      << "p90" << std::setw(8) << "recent" << std::setw(8) << "all" << std::setw(8) << ">5m";
   for (const char* b : kBandNames) out << std::setw(8) << b;
   out << "\n";
   for (const auto& [name, est] : r.estimators) {
-    for (int c = 0; c < 4; ++c) {
+    for (int c = 0; c < kClassCount; ++c) {
       const ClassErrors& e = est.classes[c];
       const ErrorStats s = summarize(e.seen);
+      const ErrorStats all = summarize(e.all);
       out << std::left << std::setw(10) << name << std::setw(11) << kClassNames[c] << std::right
           << std::setw(9) << s.n << std::setw(8) << s.mean << std::setw(8) << s.median << std::setw(8)
-          << s.p90 << std::setw(8) << summarize(e.recent).mean << std::setw(8) << summarize(e.all).mean;
+          << s.p90 << std::setw(8) << summarize(e.recent).mean << std::setw(8) << all.mean << std::setw(7) << 100.0 * all.over5 << "%";
       for (int b = 0; b < 4; ++b) out << std::setw(8) << summarize(e.seen_bands[b]).mean;
       out << "\n";
     }
   }
-  out << "(metres; seen = seen that cycle, recent = 1-3 cycles after a sighting, bands = seen by distance)\n";
+  out << "(metres; seen = seen that cycle, recent = 1-3 cycles after a sighting, >5m = share of all\n"
+         " cycles more than 5 m off, bands = seen by distance; near_ball = opponents within 20 m of the ball)\n";
 }
 
 namespace {
 void json_stats(std::ostream& out, const std::vector<float>& v) {
   const ErrorStats s = summarize(v);
   out << "{\"n\": " << s.n << ", \"mean\": " << s.mean << ", \"median\": " << s.median
-      << ", \"p90\": " << s.p90 << "}";
+      << ", \"p90\": " << s.p90 << ", \"over5\": " << s.over5 << "}";
 }
 }  // namespace
 
@@ -320,7 +330,7 @@ void write_json(const ReplayReport& r, std::ostream& out) {
   for (const auto& [name, est] : r.estimators) {
     out << (first_e ? "" : ", ") << "\"" << name << "\": {";
     first_e = false;
-    for (int c = 0; c < 4; ++c) {
+    for (int c = 0; c < kClassCount; ++c) {
       const ClassErrors& e = est.classes[c];
       out << (c ? ", " : "") << "\"" << kClassNames[c] << "\": {\"seen\": ";
       json_stats(out, e.seen);

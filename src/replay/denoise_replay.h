@@ -15,6 +15,7 @@ namespace parallax::replay {
 struct ErrorStats {
   long n = 0;
   double mean = 0, median = 0, p90 = 0;
+  double over5 = 0;  // share of errors above 5 m
 };
 ErrorStats summarize(std::vector<float> errors);
 
@@ -25,10 +26,12 @@ struct ClassErrors {
   void append(const ClassErrors& o);
 };
 inline const char* kBandNames[4] = {"0-10", "10-20", "20-40", "40+"};
-inline const char* kClassNames[4] = {"self", "ball", "teammates", "opponents"};
+// "near_ball": the opponents within 20 m of the true ball, the ones the decisions need.
+inline constexpr int kClassCount = 5;
+inline const char* kClassNames[kClassCount] = {"self", "ball", "teammates", "opponents", "near_ball"};
 
 struct EstimatorErrors {
-  std::array<ClassErrors, 4> classes;  // in kClassNames order
+  std::array<ClassErrors, kClassCount> classes;  // in kClassNames order
   void append(const EstimatorErrors& o);
 };
 
@@ -37,6 +40,9 @@ struct ReplayOptions {
   std::vector<std::string> sides{"left", "right"};
   int max_players_per_side = 11;  // the first N observer files of each side (sorted by number)
   bool use_commands = true;       // feed the .rcl commands to on_commands_sent, as live
+  // Decode teammates' says with Parallax's codec (comm/), as a Parallax player does. Only for
+  // Parallax's own recordings: another team's messages are not ours to decode.
+  bool hear_says = false;
   int threads = 2;
   std::string dump_path;          // CSV side,unum,cycle,estimator,object,x,y when set
 };

@@ -1,0 +1,19 @@
+// What a heard teammate's say does to the world model: the ball, players and a pass announced
+// by a Parallax teammate become regions that the denoiser intersects with its own (see
+// say_codec.h for the contents). The live player and the recorded-match replay both call this,
+// so replays hear what the player heard.
+#pragma once
+
+#include "rcss/messages.h"
+#include "world/world_model.h"
+
+namespace parallax::comm {
+
+// 1-sigma errors the listener gives heard players: the speaker's estimate of a player he sees
+// now (about 0.3 m at the distances we speak of) and the codec's step.
+inline constexpr double kHeardPlayerSigma = 0.35;
+
+// Applies `h` when it is a decodable say of one of our teammates; returns whether it was.
+bool apply_heard(const rcss::HearMsg& h, world::WorldModel& wm);
+
+}  // namespace parallax::comm

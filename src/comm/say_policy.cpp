@@ -1,0 +1,85 @@
+#include "comm/say_policy.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace parallax::comm {
+
+namespace {
+constexpr int kFreshTeammate = 5;   // cycles: a teammate seen this lately can be compared
+constexpr double kSelfWeight = 1.2; // our own position is known best, but matters less
+
+bool speaking_mode(const world::WorldModel& wm) {
+  const auto k = wm.game().play_mode().kind;
+  return k != rcss::PlayModeKind::kBeforeKickOff && k != rcss::PlayModeKind::kTimeOver &&
+         k != rcss::PlayModeKind::kGoal;
+}
+}  // namespace
+
+int nearest_teammate_to_ball(const world::WorldModel& wm, int except) {
+  if (!wm.ball().known()) return 0;
+  const geom::Vec2 ball = wm.ball().pos;
+  int best = 0;
+  double best_d = 1e9;
+  auto consider = [&](int unum, double d) {
+    if (unum == except || unum < 1) return;
+    if (d < best_d - 1e-6 || (std::fabs(d - best_d) <= 1e-6 && unum < best)) best_d = d, best = unum;
+  };
+  if (wm.self().localized) consider(wm.game().unum(), geom::dist(wm.self().pos, ball));
+  for (const auto& t : wm.teammates())
+    if (t.unum > 0 && t.age <= kFreshTeammate) consider(t.unum, geom::dist(t.pos, ball));
+  return best;
+}
+
+std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_receiver) {
+  if (!speaking_mode(wm) || !wm.self().localized) return std::nullopt;
+  const int max_len = wm.game().server().say_msg_size;
+  const int me = wm.game().unum();
+  const auto& ball = wm.ball();
+  const bool kicked = wm.kicked_now() && wm.ball_kickable();
+  if (kicked || (ball.age == 0 && nearest_teammate_to_ball(wm, 0) == me)) {
+    const auto next = wm.ball_next();
+    BallReport b;
+    b.pos = next.pos;
+    b.vel = next.vel;
+    // Our kick adds the server's kick noise (kick_rand, a few cm a cycle) to what we know.
+    b.sigma_class = ball_sigma_class(ball.pos_sigma + (kicked ? 0.1 : 0.0));
+    if (kicked && pass_receiver > 0 && pass_receiver != me) {
+      b.pass_receiver = pass_receiver;
+    } else {
+      // The opponent seen now nearest to the ball: the one who threatens it.
+      double best = 1e9;
+      for (const auto& o : wm.opponents())
+        if (o.unum > 0 && o.age == 0 && geom::dist(o.pos, ball.pos) < best)
+          best = geom::dist(o.pos, ball.pos), b.player = HeardPlayer{false, o.unum, o.pos + o.vel};
+    }
+    return encode(b, max_len);
+  }
+  // The players we see now, nearest to the ball first (opponents before teammates at equal
+  // distance), ourselves among them.
+  struct Candidate {
+    double score;
+    HeardPlayer p;
+  };
+  std::vector<Candidate> c;
+  const geom::Vec2 at = ball.known() ? ball.pos : wm.self().pos;
+  c.push_back({kSelfWeight * geom::dist(wm.self().pos, at), HeardPlayer{true, me, wm.self().pos + wm.self().vel}});
+  for (const auto& o : wm.opponents())
+    if (o.unum > 0 && o.age == 0) c.push_back({geom::dist(o.pos, at), HeardPlayer{false, o.unum, o.pos + o.vel}});
+  for (const auto& t : wm.teammates())
+    if (t.unum > 0 && t.age == 0) c.push_back({1.1 * geom::dist(t.pos, at), HeardPlayer{true, t.unum, t.pos + t.vel}});
+  std::sort(c.begin(), c.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  PlayersReport r;
+  for (std::size_t i = 0; i < c.size() && r.players.size() < 3; ++i) r.players.push_back(c[i].p);
+  return encode(r, max_len);
+}
+
+int attention_target(const world::WorldModel& wm) {
+  const int me = wm.game().unum();
+  const int nearest = nearest_teammate_to_ball(wm, 0);
+  if (nearest == 0) return 0;
+  if (nearest != me) return nearest;
+  return nearest_teammate_to_ball(wm, me);
+}
+
+}  // namespace parallax::comm

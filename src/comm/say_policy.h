@@ -1,0 +1,29 @@
+// What this player says this cycle and whose says he listens to first. One full message per
+// team reaches each listener per cycle (hear_max 1), chosen at random among the speakers unless
+// the listener attends to one; so the player every teammate attends to is the one nearest to the
+// ball (by the speaker's and the listener's own world models alike), and he says the ball. A
+// kicker always says the ball he has just kicked (and the receiver of a pass). Everyone else
+// says the numbered players he sees now, those nearest to the ball first, himself included.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "comm/say_codec.h"
+#include "world/world_model.h"
+
+namespace parallax::comm {
+
+// The teammate (number) nearest to the ball by our world model, leaving out `except`; 0 when
+// none is known well enough.
+int nearest_teammate_to_ball(const world::WorldModel& wm, int except);
+
+// This cycle's message, after the commands are known to the world model (on_commands_sent):
+// `pass_receiver` is the teammate a pass kicked this cycle goes to (0: none).
+std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_receiver);
+
+// The teammate to attend to: the nearest to the ball other than us (he says the ball); when we
+// are nearest, the second nearest. 0: nobody (attention off).
+int attention_target(const world::WorldModel& wm);
+
+}  // namespace parallax::comm
