@@ -10,8 +10,9 @@
 namespace parallax::comm {
 
 // 1-sigma errors the listener gives heard players: the speaker's estimate of a player he sees
-// now (about 0.3 m at the distances we speak of) and the codec's step.
-inline constexpr double kHeardPlayerSigma = 0.35;
+// now, moved one cycle on, and the codec's step.
+// Measured on a match's heard messages against the truth: opponents 0.49 m median, 0.69 mean.
+inline constexpr double kHeardPlayerSigma = 0.6;
 
 // Applies `h` when it is a decodable say of one of our teammates; returns whether it was.
 bool apply_heard(const rcss::HearMsg& h, world::WorldModel& wm);

@@ -8,6 +8,17 @@ namespace parallax::comm {
 namespace {
 constexpr int kFreshTeammate = 5;   // cycles: a teammate seen this lately can be compared
 constexpr double kSelfWeight = 1.2; // our own position is known best, but matters less
+// Players seen farther than this are not reported: the sighting's error grows with distance
+// (0.13 m within 10 m, 0.44 m at 20-40 m) and a nearer teammate sees them better.
+constexpr double kReportRange = 30.0;
+// Of a player's last displacement, the share he keeps the next cycle (world/track_filter.cpp).
+constexpr double kKeep = 0.94;
+
+// Where a player will be when the say is heard: his last displacement (the printed velocity is
+// after the decay) mostly kept.
+geom::Vec2 next_pos(const geom::Vec2& pos, const geom::Vec2& vel, double decay) {
+  return pos + vel * (kKeep / std::max(0.1, decay));
+}
 
 bool speaking_mode(const world::WorldModel& wm) {
   const auto k = wm.game().play_mode().kind;
@@ -35,6 +46,7 @@ std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_rece
   if (!speaking_mode(wm) || !wm.self().localized) return std::nullopt;
   const int max_len = wm.game().server().say_msg_size;
   const int me = wm.game().unum();
+  const auto& g = wm.game();
   const auto& ball = wm.ball();
   const bool kicked = wm.kicked_now() && wm.ball_kickable();
   if (kicked || (ball.age == 0 && nearest_teammate_to_ball(wm, 0) == me)) {
@@ -51,7 +63,8 @@ std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_rece
       double best = 1e9;
       for (const auto& o : wm.opponents())
         if (o.unum > 0 && o.age == 0 && geom::dist(o.pos, ball.pos) < best)
-          best = geom::dist(o.pos, ball.pos), b.player = HeardPlayer{false, o.unum, o.pos + o.vel};
+          best = geom::dist(o.pos, ball.pos),
+          b.player = HeardPlayer{false, o.unum, next_pos(o.pos, o.vel, g.player_type(std::max(0, g.their_type_id(o.unum))).player_decay)};
     }
     return encode(b, max_len);
   }
@@ -63,11 +76,19 @@ std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_rece
   };
   std::vector<Candidate> c;
   const geom::Vec2 at = ball.known() ? ball.pos : wm.self().pos;
-  c.push_back({kSelfWeight * geom::dist(wm.self().pos, at), HeardPlayer{true, me, wm.self().pos + wm.self().vel}});
-  for (const auto& o : wm.opponents())
-    if (o.unum > 0 && o.age == 0) c.push_back({geom::dist(o.pos, at), HeardPlayer{false, o.unum, o.pos + o.vel}});
-  for (const auto& t : wm.teammates())
-    if (t.unum > 0 && t.age == 0) c.push_back({1.1 * geom::dist(t.pos, at), HeardPlayer{true, t.unum, t.pos + t.vel}});
+  const geom::Vec2 self = wm.self().pos;
+  c.push_back({kSelfWeight * geom::dist(self, at),
+               HeardPlayer{true, me, next_pos(self, wm.self().vel, g.self_type().player_decay)}});
+  auto decay = [&](bool mate, int unum) {
+    const int id = mate ? g.our_type_id(unum) : g.their_type_id(unum);
+    return g.player_type(id < 0 ? 0 : id).player_decay;
+  };
+  for (const auto* list : {&wm.opponents(), &wm.teammates()})
+    for (const auto& p : *list) {
+      if (p.unum <= 0 || p.age != 0 || geom::dist(p.pos, self) > kReportRange) continue;
+      const double score = (p.teammate ? 1.1 : 1.0) * geom::dist(p.pos, at);
+      c.push_back({score, HeardPlayer{p.teammate, p.unum, next_pos(p.pos, p.vel, decay(p.teammate, p.unum))}});
+    }
   std::sort(c.begin(), c.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
   PlayersReport r;
   for (std::size_t i = 0; i < c.size() && r.players.size() < 3; ++i) r.players.push_back(c[i].p);

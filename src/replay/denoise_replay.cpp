@@ -53,6 +53,7 @@ void ClassErrors::append(const ClassErrors& o) {
   cat(all, o.all);
   cat(recent, o.recent);
   for (int i = 0; i < 4; ++i) cat(seen_bands[i], o.seen_bands[i]);
+  expected += o.expected;
 }
 
 void EstimatorErrors::append(const EstimatorErrors& o) {
@@ -180,6 +181,17 @@ void run_job(Job& job, const Truth& truth, const CommandLog* commands, bool want
         dump << ',' << est.x() << ',' << est.y() << '\n';
       }
     };
+    // What there was to estimate this cycle.
+    job.errors.classes[0].expected += 1;
+    job.errors.classes[1].expected += 1;
+    for (int u = 1; u <= 11; ++u) {
+      const RcgPlayer& mate = show.players[RcgShow::index(o.side, u)];
+      const RcgPlayer& opp = show.players[RcgShow::index(other, u)];
+      if (u != o.unum && mate.enabled()) job.errors.classes[2].expected += 1;
+      if (!opp.enabled()) continue;
+      job.errors.classes[3].expected += 1;
+      if ((opp.pos - show.ball.pos).norm() < 20.0) job.errors.classes[4].expected += 1;
+    }
     if (wm.self().localized) add(0, 0, wm.self().pos, me.pos, "self", 0);
     if (wm.ball().known()) add(1, 0, wm.ball().pos, show.ball.pos, "ball", 0);
     for (const auto& p : wm.teammates()) {
@@ -296,7 +308,7 @@ void print_table(const ReplayReport& r, std::ostream& out) {
   out << std::fixed << std::setprecision(3);
   out << std::left << std::setw(10) << "estimator" << std::setw(11) << "class" << std::right
       << std::setw(9) << "seen n" << std::setw(8) << "mean" << std::setw(8) << "median" << std::setw(8)
-      << "p90" << std::setw(8) << "recent" << std::setw(8) << "all" << std::setw(8) << ">5m";
+      << "p90" << std::setw(8) << "recent" << std::setw(8) << "all" << std::setw(8) << ">5m" << std::setw(8) << "known";
   for (const char* b : kBandNames) out << std::setw(8) << b;
   out << "\n";
   for (const auto& [name, est] : r.estimators) {
@@ -306,13 +318,15 @@ void print_table(const ReplayReport& r, std::ostream& out) {
       const ErrorStats all = summarize(e.all);
       out << std::left << std::setw(10) << name << std::setw(11) << kClassNames[c] << std::right
           << std::setw(9) << s.n << std::setw(8) << s.mean << std::setw(8) << s.median << std::setw(8)
-          << s.p90 << std::setw(8) << summarize(e.recent).mean << std::setw(8) << all.mean << std::setw(7) << 100.0 * all.over5 << "%";
+          << s.p90 << std::setw(8) << summarize(e.recent).mean << std::setw(8) << all.mean << std::setw(7) << 100.0 * all.over5 << "%" << std::setw(7)
+          << (e.expected > 0 ? 100.0 * static_cast<double>(e.all.size()) / static_cast<double>(e.expected) : 0.0) << "%";
       for (int b = 0; b < 4; ++b) out << std::setw(8) << summarize(e.seen_bands[b]).mean;
       out << "\n";
     }
   }
   out << "(metres; seen = seen that cycle, recent = 1-3 cycles after a sighting, >5m = share of all\n"
-         " cycles more than 5 m off, bands = seen by distance; near_ball = opponents within 20 m of the ball)\n";
+         " cycles more than 5 m off, known = share of object-cycles with an estimate (\"all\" is over\n"
+         " those), bands = seen by distance; near_ball = opponents within 20 m of the ball)\n";
 }
 
 namespace {
@@ -336,6 +350,7 @@ void write_json(const ReplayReport& r, std::ostream& out) {
       json_stats(out, e.seen);
       out << ", \"all\": ";
       json_stats(out, e.all);
+      out << ", \"expected\": " << e.expected;
       out << ", \"recent\": ";
       json_stats(out, e.recent);
       out << ", \"seen_bands\": {";

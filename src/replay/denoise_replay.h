@@ -23,6 +23,9 @@ ErrorStats summarize(std::vector<float> errors);
 struct ClassErrors {
   std::vector<float> seen, all, recent;
   std::array<std::vector<float>, 4> seen_bands;  // 0-10, 10-20, 20-40, 40+ m from the observer
+  // Object-cycles there were to estimate (players: those on the pitch; near_ball: within 20 m
+  // of the ball), so that all.size() / expected is the share the observer had an estimate of.
+  long expected = 0;
   void append(const ClassErrors& o);
 };
 inline const char* kBandNames[4] = {"0-10", "10-20", "20-40", "40+"};

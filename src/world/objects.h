@@ -50,7 +50,7 @@ struct PlayerState {
   Vec2 pos{0, 0};
   Vec2 vel{0, 0};
   std::optional<double> body;  // global, when seen with a number
-  int age = 0;                 // cycles since seen
+  int age = 0;                 // cycles since seen, or told of by a teammate
   int body_age = 1000;         // cycles since the body direction was seen
   double pos_sigma = 1;        // 1-sigma position error per axis
   bool kicking = false, tackling = false;

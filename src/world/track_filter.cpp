@@ -70,7 +70,7 @@ class BaselineFilter final : public TrackFilter {
     since_seen_ = 0;
     region_ = s.region();
   }
-  void hear(const Vec2& pos, double, const std::optional<Vec2>& vel) override {
+  void hear(const Vec2& pos, double, const std::optional<Vec2>& vel, bool) override {
     if (!finite(pos)) return;
     pos_ = pos;
     if (vel && finite(*vel)) vel_ = *vel;
@@ -225,13 +225,14 @@ class DenoiserFilter final : public TrackFilter {
   // A heard position is a region too (a disc of the speaker's error and the codec's step): a
   // prediction it agrees with is narrowed by it (Kalman), one it contradicts (the ball was
   // kicked out of sight, or we lost it) is dropped for it. The region then starts from it.
-  void hear(const Vec2& pos, double sigma, const std::optional<Vec2>& vel) override {
+  void hear(const Vec2& pos, double sigma, const std::optional<Vec2>& vel, bool may_replace) override {
     if (!finite(pos) || !(sigma > 0)) return;
     const Vec2 innov = pos - x_.head<2>();
     const Matrix2d S = P_.block<2, 2>(0, 0) + Matrix2d::Identity() * sigma * sigma;
     const std::optional<Vec2> v =
         vel && finite(*vel) ? std::optional<Vec2>(ball_ ? *vel : Vec2(*vel / std::max(0.05, decay_))) : std::nullopt;
     if (innov.dot(S.inverse() * innov) > kHeardGate) {
+      if (!may_replace) return;
       place(pos, sigma);
       if (v) x_.tail<2>() = *v;
       P_.block<2, 2>(2, 2) = Matrix2d::Identity() * (v ? kHeardVelSigma * kHeardVelSigma : ball_ ? 1.0 : 0.36);

@@ -53,8 +53,11 @@ class TrackFilter {
   virtual void predict(const Motion& m) = 0;
   // Update with this cycle's sighting (after predict).
   virtual void observe(const Sighting& s, const Motion& m) = 0;
-  // A heard or otherwise external position, with its 1-sigma error (communication hook).
-  virtual void hear(const geom::Vec2& pos, double sigma, const std::optional<geom::Vec2>& vel) = 0;
+  // A heard or otherwise external position, with its 1-sigma error (communication hook). One
+  // that contradicts the estimate replaces it when `may_replace` (our own sighting is old), and
+  // is ignored otherwise (what we saw ourselves just now wins over what we are told).
+  virtual void hear(const geom::Vec2& pos, double sigma, const std::optional<geom::Vec2>& vel,
+                    bool may_replace = true) = 0;
   // Move the estimate (e.g. out of the view cone where the object was not seen).
   virtual void relocate(const geom::Vec2& pos, double sigma) = 0;
   // Start again from a known spot at rest (the referee placed the ball there), its 1-sigma

@@ -29,24 +29,6 @@ WorldModel::WorldModel(std::string team_name, WorldModelConfig config)
     : config_(config), game_(std::move(team_name)), localizer_(config.estimator),
       default_reach_(rcss::ServerParams{}, rcss::default_player_type(rcss::ServerParams{})) {}
 
-WorldModel::WorldModel(const WorldModel& o)
-    : config_(o.config_), game_(o.game_), self_(o.self_), localizer_(o.localizer_),
-      head_band_(o.head_band_), ball_(o.ball_),
-      ball_filter_(o.ball_filter_ ? o.ball_filter_->clone() : nullptr), mates_(o.mates_),
-      opps_(o.opps_), teammates_(o.teammates_), opponents_(o.opponents_), reach_(o.reach_),
-      default_reach_(o.default_reach_), last_see_time_(o.last_see_time_),
-      last_see_cycle_(o.last_see_cycle_), last_sb_(o.last_sb_), sent_turn_(o.sent_turn_),
-      sent_neck_(o.sent_neck_), sent_kick_(o.sent_kick_), last_disp_rel_(o.last_disp_rel_),
-      disp_head_(o.disp_head_), view_angle_(o.view_angle_) {}
-
-WorldModel& WorldModel::operator=(const WorldModel& o) {
-  if (this != &o) {
-    WorldModel tmp(o);
-    *this = std::move(tmp);
-  }
-  return *this;
-}
-
 const ReachTable& WorldModel::reach(int type_id) {
   auto it = reach_.find(type_id);
   if (it == reach_.end())
@@ -208,6 +190,7 @@ void WorldModel::on_sense_body(const rcss::SenseBodyMsg& sb) {
   self_.focus_dir = sb.focus_point_dir;
   self_.collided = sb.collision.ball || sb.collision.player || sb.collision.post;
   const rcss::ViewWidth w = sb.view_width;
+  view_width_ = w;
   view_angle_ = sp.visible_angle * (w == rcss::ViewWidth::kNarrow ? 2.0 / 3 : w == rcss::ViewWidth::kWide ? 2.0 : 4.0 / 3);
 
   // --- dead reckoning: the printed speed is after decay, the step moved speed / decay
@@ -237,6 +220,7 @@ void WorldModel::on_sense_body(const rcss::SenseBodyMsg& sb) {
     for (auto& t : *list) {
       t.filter->predict(player_motion(t));
       ++t.state.age;
+      ++t.seen_age;
       ++t.state.body_age;
     }
     list->erase(std::remove_if(list->begin(), list->end(),
@@ -405,6 +389,7 @@ void WorldModel::update_players(const rcss::SeeMsg& see) {
     }
     track->updated = true;
     track->state.age = 0;
+    track->seen_age = 0;
     track->state.goalie = track->state.goalie || sp->goalie;
     if (sp->body_dir) {
       track->state.body = geom::normalize_deg(self_.head() + *sp->body_dir);
@@ -489,7 +474,8 @@ void WorldModel::hear_ball(const Vec2& pos, double sigma, const std::optional<Ve
     s.dir_halfwidth = 179;
     ball_filter_ = make_filter(config_.estimator, s, ball_motion());
   }
-  ball_filter_->hear(pos, sigma, vel);
+  // Seen this cycle or the last: a contradicting report is older news than our own eyes.
+  ball_filter_->hear(pos, sigma, vel, ball_.age > 1);
   if (ball_.age >= 1000) ball_.age = 999;
   ball_.heard_age = 0;
   refresh_public();
@@ -519,6 +505,10 @@ WorldModel::BallNext WorldModel::ball_next() const {
   return n;
 }
 
+// A player seen within this many cycles is not moved by a contradicting report (a teammate
+// may have his number wrong).
+constexpr int kTrustOwnSighting = 2;
+
 void WorldModel::hear_player(bool teammate, int unum, const Vec2& pos, double sigma) {
   if (!finite(pos) || !(sigma > 0) || unum < 1 || unum > 11) return;
   auto& list = teammate ? mates_ : opps_;
@@ -535,7 +525,7 @@ void WorldModel::hear_player(bool teammate, int unum, const Vec2& pos, double si
     if (track) track->state.unum = unum;
   }
   if (track) {
-    track->filter->hear(pos, sigma, std::nullopt);
+    track->filter->hear(pos, sigma, std::nullopt, track->seen_age > kTrustOwnSighting);
   } else {
     Track t;
     t.state.teammate = teammate;

@@ -10,6 +10,7 @@
 
 #include "rcss/commands.h"
 #include "rcss/messages.h"
+#include "world/clone_ptr.h"
 #include "world/game_state.h"
 #include "world/objects.h"
 #include "world/reach_table.h"
@@ -26,8 +27,8 @@ struct WorldModelConfig {
 class WorldModel {
  public:
   explicit WorldModel(std::string team_name = "Parallax", WorldModelConfig config = {});
-  WorldModel(const WorldModel& o);
-  WorldModel& operator=(const WorldModel& o);
+  WorldModel(const WorldModel&) = default;
+  WorldModel& operator=(const WorldModel&) = default;
   WorldModel(WorldModel&&) = default;
   WorldModel& operator=(WorldModel&&) = default;
 
@@ -67,24 +68,18 @@ class WorldModel {
   // True when the ball was seen in the see of the current cycle.
   bool ball_seen_now() const { return ball_.age == 0; }
 
+  // The view width the last sense_body reported.
+  rcss::ViewWidth view_width() const { return view_width_; }
+
   // True when the ball is within our kickable area.
   bool ball_kickable() const;
 
  private:
   struct Track {
     PlayerState state;
-    std::unique_ptr<TrackFilter> filter;
+    ClonePtr<TrackFilter> filter;
     bool updated = false;  // by the current see
-    Track() = default;
-    Track(const Track& o) : state(o.state), filter(o.filter ? o.filter->clone() : nullptr), updated(o.updated) {}
-    Track& operator=(const Track& o) {
-      state = o.state;
-      filter = o.filter ? o.filter->clone() : nullptr;
-      updated = o.updated;
-      return *this;
-    }
-    Track(Track&&) = default;
-    Track& operator=(Track&&) = default;
+    int seen_age = 1000;   // cycles since seen (state.age also counts what we heard)
   };
 
   void on_sense_body(const rcss::SenseBodyMsg& sb);
@@ -111,7 +106,7 @@ class WorldModel {
   SelfLocalizer localizer_;
   AngleBand head_band_;  // the head interval the next see starts from
   BallState ball_;
-  std::unique_ptr<TrackFilter> ball_filter_;
+  ClonePtr<TrackFilter> ball_filter_;
   std::vector<Track> mates_, opps_;
   std::vector<PlayerState> teammates_, opponents_;
   std::map<int, ReachTable> reach_;
@@ -126,6 +121,7 @@ class WorldModel {
   Vec2 last_disp_rel_{0, 0};  // this cycle's dead-reckoned displacement, head frame
   double disp_head_ = 0;      // head used for it
   double view_angle_ = 120;
+  rcss::ViewWidth view_width_ = rcss::ViewWidth::kNormal;
   std::optional<rcss::Side> catch_side_;  // a goalie of this side caught the ball
   int heard_pass_receiver_ = 0;
   long heard_pass_cycle_ = -1000;

@@ -70,13 +70,18 @@ TEST(Hearing, AHeardBallNarrowsAStaleTrack) {
   }
 }
 
-TEST(Hearing, AHeardBallFarFromThePredictionReplacesIt) {
+TEST(Hearing, AHeardBallFarFromThePredictionReplacesItUnlessWeJustSawIt) {
   WorldModel wm = seeing(5, {-20, 0}, {-10, 5});
-  wm.on_message(parse(test::sb(4)));
   BallReport b;
   b.pos = {25, -20};  // kicked far away out of our sight
   b.vel = {1.5, 0.5};
-  EXPECT_TRUE(apply_heard(heard_from(9, *encode(b)), wm));
+  // Seen last cycle: our own eyes win over a contradicting report.
+  wm.on_message(parse(test::sb(4)));
+  EXPECT_TRUE(apply_heard(heard_from(9, *encode(b), 4), wm));
+  EXPECT_LT(geom::dist(wm.ball().pos, geom::Vec2(-10, 5)), 0.5);
+  // Two cycles without a look: the report replaces the estimate.
+  wm.on_message(parse(test::sb(5)));
+  EXPECT_TRUE(apply_heard(heard_from(9, *encode(b), 5), wm));
   EXPECT_LT(geom::dist(wm.ball().pos, geom::Vec2(25, -20)), 0.2);
   EXPECT_LT(geom::dist(wm.ball().vel, geom::Vec2(1.5, 0.5)), 0.1);
 }

@@ -119,6 +119,8 @@ TEST(WorldModel, CopiesAreIndependent) {
   a.on_message(parse(sb(1)));
   a.on_message(parse(make_see(1, geom::Vec2(0, 0), 0.0, geom::Vec2(10, 0))));
   WorldModel b = a;
+  b.on_message(parse(sb(2)));
+  b.on_message(parse(sb(3)));  // not seen for two cycles: a report far away is taken
   b.hear_ball(geom::Vec2(-30, 0), 0.1);
   EXPECT_LT(geom::dist(a.ball().pos, geom::Vec2(10, 0)), 1.0);
   EXPECT_LT(b.ball().pos.x(), 0.0);
