@@ -25,6 +25,9 @@ constexpr double kUrgentDistance = 35.0;
 // How far out the goalie stands at most: deeper positions leave him too little time for a shot
 // to the far post (HELIOS base keeps x = -49.8, 2.7 m out).
 constexpr double kMaxGuardDepth = 3.0;
+// Body within this of the goal line's direction: the guard steps by omni-dash up to kOmniRange.
+constexpr double kAcrossTolerance = 25.0;
+constexpr double kOmniRange = 8.0;
 
 // Moves the goalie to `target` keeping his body across the goal (facing +-90 degrees), so that a
 // sideways step along the line is a plain forward or backward dash with no turn first: a shot
@@ -34,17 +37,22 @@ rcss::Command goalie_move(const world::WorldModel& wm, const Vec2& target, doubl
   const auto& self = wm.self();
   const physics::PlayerState s = self_state(wm);
   const Vec2 next = self.pos + self.vel;
+  const double want = std::fabs(geom::angle_diff_deg(self.body, 90.0)) <= 90.0 ? 90.0 : -90.0;
+  const double across = std::fabs(geom::angle_diff_deg(self.body, want));
   if (geom::dist(next, target) <= tol) {
-    const double side = geom::angle_diff_deg(self.body, 90.0);
-    const double want = std::fabs(side) <= 90.0 ? 90.0 : -90.0;
-    if (std::fabs(geom::angle_diff_deg(self.body, want)) > 12.0) return face(wm, self.pos + geom::polar(10.0, want));
+    if (across > 12.0) return face(wm, self.pos + geom::polar(10.0, want));
     if (auto c = skills::stop(make_skill_context(wm))) return *c;
     return cmd::turn(0);
   }
   physics::ReachOptions ro;
   ro.tolerance = tol;
   ro.max_power = power;
-  const auto c = physics::reach_command(g.server(), g.self_type(), s, target, physics::ReachMode::kAuto, ro);
+  // With his body along the goal line he steps without turning (v18 dash direction): a turn
+  // costs the cycle, and the guard spot moves with the ball every cycle (turn, dash, turn, ...
+  // left him at a third of his speed when a shot came).
+  const auto mode = across <= kAcrossTolerance && geom::dist(self.pos, target) < kOmniRange ? physics::ReachMode::kOmniDash
+                                                                                            : physics::ReachMode::kAuto;
+  const auto c = physics::reach_command(g.server(), g.self_type(), s, target, mode, ro);
   if (c.action == physics::BodyAction::kNone) return face(wm, wm.ball().pos);
   return skills::to_command(c);
 }
@@ -157,7 +165,7 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
     return kick_to(wm, wing, 3.0);
   }
   // A shot on its way: onto its path, as early as the reach model allows.
-  if (wm.ball().age <= 2 && wm.ball().vel_age <= 2) {
+  if (wm.ball().age <= 2 && wm.ball().vel_age <= 3) {
     if (const auto shot = predict_shot(sp, ball, wm.ball().vel)) {
       SaveOptions so;
       so.may_catch = may_catch || catch_allowed(sp, CatchSituation{cs.play_on, shot->point, cs.cycles_since_catch,

@@ -185,7 +185,7 @@ std::vector<int> min_cost_assignment(const std::vector<std::vector<double>>& cos
 std::vector<Assignment> assign_marks(const std::vector<Marker>& markers,
                                      const std::vector<MarkOpponent>& opponents, const Vec2& ball,
                                      int holder, const std::vector<Vec2>& others,
-                                     const MarkingOptions& opt) {
+                                     const MarkingOptions& opt, const std::vector<Assignment>& previous) {
   if (markers.empty()) return {};
   // The threats, canonically ordered, then by danger (stable: ties stay canonical).
   struct Threat {
@@ -216,6 +216,9 @@ std::vector<Assignment> assign_marks(const std::vector<Marker>& markers,
       cost[r][t] = geom::dist(m.pos, threats[t].spot) +
                    opt.home_weight * geom::dist(m.home, threats[t].spot) -
                    opt.danger_bonus * threats[t].danger;
+      const int opp_unum = opponents[static_cast<std::size_t>(threats[t].index)].unum;
+      for (const Assignment& a : previous)
+        if (opp_unum > 0 && a.marker_unum == m.unum && a.opponent_unum == opp_unum) cost[r][t] -= opt.keep_bonus;
     }
   }
   const std::vector<int> col = min_cost_assignment(cost);

@@ -31,8 +31,8 @@ struct Marker {
 
 struct MarkingOptions {
   // danger()
-  double goal_near = 10.0;   // within this distance of our goal centre the goal term is full
-  double goal_far = 60.0;    // beyond it the term is zero
+  double goal_near = 16.0;   // within this distance of our goal centre the goal term is full
+  double goal_far = 45.0;    // beyond it the term is zero
   double free_full = 8.0;    // free space counts up to this distance to our nearest player
   double pass_range = 35.0;  // the longest pass credited to the ball holder
   double lane_slope = 0.3;   // a player s m along the pass covers lane_slope * s sideways
@@ -44,8 +44,11 @@ struct MarkingOptions {
   // assignment cost: travel + home_weight * (home to spot) - danger_bonus * danger; a marker
   // whose every option costs more than stay_cost stays in his zone
   double home_weight = 0.5;
-  double danger_bonus = 20.0;
+  double danger_bonus = 30.0;
   double stay_cost = 35.0;
+  // A pair (marker, opponent by number) assigned last cycle costs this much less: marks do not
+  // flip between two near-equal opponents from one cycle to the next.
+  double keep_bonus = 4.0;
   // mark_spot()
   double shoot_dist = 22.0;  // within this distance of our goal centre he can shoot
   double lane_range = 25.0;  // ball within this of him: mark the pass lane (when not shooting)
@@ -95,10 +98,12 @@ struct Assignment {
 // the rest the markers.size() most dangerous are kept (ties in canonical order). `others` are our
 // players who do not mark (goalie, forwards); danger()'s free space and lane use them only, so
 // that taking a mark does not lower the danger that justified it. The result is sorted by marker
-// number; markers left without a mark are absent.
+// number; markers left without a mark are absent. `previous`: last cycle's assignment (pairs by
+// numbers), which gets opt.keep_bonus.
 std::vector<Assignment> assign_marks(const std::vector<Marker>& markers,
                                      const std::vector<MarkOpponent>& opponents, const Vec2& ball,
                                      int holder, const std::vector<Vec2>& others,
-                                     const MarkingOptions& opt = {});
+                                     const MarkingOptions& opt = {},
+                                     const std::vector<Assignment>& previous = {});
 
 }  // namespace parallax::tactics

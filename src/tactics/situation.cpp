@@ -15,6 +15,8 @@ constexpr int kGoalieUnum = 1;
 constexpr double kPressDistance = 1.0;  // the presser stands this far from the ball, goal-side
 constexpr double kCoverDistance = 6.0;  // the cover this far behind it
 constexpr int kMaxMarkAge = 30;
+// With the ball behind this x the forwards mark too.
+constexpr double kForwardsMarkX = -15.0;
 constexpr double kDribbleSpeed = 0.7;   // m per cycle of an opponent dribbling at our goal
 constexpr double kRunSpeed = 1.0;       // m per cycle of ours running
 constexpr int kMaxPressLookahead = 30;
@@ -72,7 +74,8 @@ const Assignment* my_mark(const Situation& s, int unum) {
   return nullptr;
 }
 
-Situation build_situation(const world::WorldModel& wm, const Formation& formation) {
+Situation build_situation(const world::WorldModel& wm, const Formation& formation,
+                          const std::vector<Assignment>& previous_marks) {
   const auto& g = wm.game();
   Situation s;
   s.rows = intercept_players(wm);
@@ -122,12 +125,16 @@ Situation build_situation(const world::WorldModel& wm, const Formation& formatio
     s.cover_point = plan.cover_point;
   }
 
-  // Marking: defenders and midfielders who neither press nor cover.
+  // Marking: defenders and midfielders who neither press nor cover; with the ball in our part of
+  // the pitch the forwards too (they take the opponents near their zone, so the defenders are
+  // not drawn out of the box).
   std::vector<Marker> markers;
   std::vector<Vec2> others;
+  const bool forwards_mark = ball.x() < kForwardsMarkX;
   for (int u = 1; u <= 11; ++u) {
     const Role role = formation.slot(u).role;
-    const bool marks = (role == Role::kDefender || role == Role::kMidfielder) && u != s.presser && u != s.cover;
+    const bool marks = (role == Role::kDefender || role == Role::kMidfielder || (forwards_mark && role == Role::kForward)) &&
+                       u != s.presser && u != s.cover;
     if (marks)
       markers.push_back({u, all_ours[static_cast<std::size_t>(u - 1)], formation.position(u, ball)});
     else
@@ -146,7 +153,7 @@ Situation build_situation(const world::WorldModel& wm, const Formation& formatio
   }
   MarkingOptions mo;
   mo.max_age = kMaxMarkAge;
-  s.marks = assign_marks(markers, opps, ball, s.holder_index, others, mo);
+  s.marks = assign_marks(markers, opps, ball, s.holder_index, others, mo, previous_marks);
 
   // The defensive line: the back four's formation line, the ball, and attackers running behind.
   double formation_line = 0.0;

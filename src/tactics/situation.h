@@ -36,7 +36,9 @@ struct Situation {
 };
 
 // Builds the cycle's situation; `self_unum` only names our own row.
-Situation build_situation(const world::WorldModel& wm, const Formation& formation);
+// `previous_marks`: last cycle's marking assignment (kept when nearly as good).
+Situation build_situation(const world::WorldModel& wm, const Formation& formation,
+                          const std::vector<Assignment>& previous_marks = {});
 
 // The x our back four hold: goal-side of the ball and of the deepest attacker they must keep in
 // front, never deeper than the goal area's front and never ahead of their formation line.

@@ -40,6 +40,8 @@ constexpr double kViewHalfSafe = 45.0;
 // pass is not his to chase (he would be the fastest to a slow pass he has just played).
 constexpr double kKickerRadius = 2.5;
 constexpr double kKickerBallSpeed = 0.8;
+// The goalie narrows his view with the ball this close to our goal.
+constexpr double kGoalieNarrowDistance = 35.0;
 // Cycles of head start the announced receiver of a pass gets in who goes for the ball.
 constexpr int kAnnouncedLead = 2;
 // How long after his pass the passer leaves the ball to the others.
@@ -303,6 +305,17 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
   if (s.they_win_ball) {
     const DefenceTarget d =
         defence_target(s, g.unum(), formation_.slot(g.unum()).role, target, ball, my_cycles);
+    // The log names each change of task (and of the opponent marked), for the match's review.
+    const Assignment* mark = d.task == DefenceTask::kMark ? my_mark(s, g.unum()) : nullptr;
+    const int marked = mark ? (mark->opponent_unum > 0 ? mark->opponent_unum : 99) : 0;
+    if (d.task != last_defence_task_ || marked != last_marked_) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "defence time %d %s %d at (%.1f %.1f) ball (%.1f %.1f)", g.time(), to_string(d.task),
+                    marked, d.pos.x(), d.pos.y(), ball.x(), ball.y());
+      events_.push_back(buf);
+      last_defence_task_ = d.task;
+      last_marked_ = marked;
+    }
     if (d.take_ball) return intercept(wm, my_cycles);
     return move_to(wm, d.pos, d.urgent);
   }
@@ -341,6 +354,16 @@ std::optional<rcss::Command> TeamDecision::body_command(const world::WorldModel&
   if (g.our_set_play()) return our_set_play(wm);
   if (g.their_set_play()) return their_set_play(wm);
   return position(wm, formation_.position(g.unum(), wm.ball().pos));
+}
+
+rcss::ViewWidth view_width_for(const world::WorldModel& wm) {
+  // The goalie with the ball near our goal sees every cycle (narrow, 60 degrees, on the ball
+  // his neck follows): a shot's velocity is measured the cycle after the kick, not two later.
+  const auto& g = wm.game();
+  const bool near = wm.ball().known() && wm.ball().info_age() <= 3 &&
+                    geom::dist(wm.ball().pos, Vec2(-52.5, 0.0)) < kGoalieNarrowDistance;
+  if (g.goalie() && g.play_mode().kind == PlayModeKind::kPlayOn && near) return rcss::ViewWidth::kNarrow;
+  return rcss::ViewWidth::kNormal;
 }
 
 std::optional<rcss::Command> TeamDecision::neck_command(const world::WorldModel& wm,
@@ -397,7 +420,7 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
     last_mode_ = g.play_mode();
     mode_start_cycle_ = g.cycles_sensed();
   }
-  situation_ = build_situation(wm, formation_);
+  situation_ = build_situation(wm, formation_, situation_.marks);
   pass_receiver_ = 0;
   heard_receiver_ = wm.heard_pass_receiver(kPasserStandDown).value_or(0);
   remember_passer(wm);
@@ -428,6 +451,8 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
     if (body && body->kind == rcss::CommandKind::kDash) taker_dashed_ = true;
   }
   if (auto neck = neck_command(wm, body)) out.push_back(*neck);
+  const rcss::ViewWidth view = view_width_for(wm);
+  if (view != wm.view_width()) out.push_back(cmd::change_view(view));
   return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include "physics/intercept.h"
 #include "rcss/commands.h"
+#include "tactics/defence.h"
 #include "tactics/formation.h"
 #include "tactics/goalie.h"
 #include "tactics/on_ball.h"
@@ -20,6 +21,9 @@ using geom::Vec2;
 // True when a player at `player` has just kicked the ball (at `ball`, moving at `ball_vel`):
 // it is close to him and moving away from him.
 bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel);
+
+// This cycle's view width (the goalie narrows it with the ball near our goal).
+rcss::ViewWidth view_width_for(const world::WorldModel& wm);
 
 class TeamDecision {
  public:

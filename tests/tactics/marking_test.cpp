@@ -186,6 +186,34 @@ TEST(MarkingAssign, IgnoresTheirHalfStaleAndHarmless) {
   EXPECT_TRUE(assign_marks({}, os, Vec2(20, 0), -1, {}).empty());
 }
 
+TEST(MarkingAssign, LastCyclesMarksAreKeptWhenNearlyAsGood) {
+  // Two markers between two attackers: the nearer pairing wins from scratch, but last cycle's
+  // crossed pairing costs only 2 m more and is kept (no flip-flop from noise).
+  const std::vector<Marker> ms = {marker(2, -40, 0.5), marker(3, -40, -0.5)};
+  const std::vector<MarkOpponent> os = {opp(7, -38, 3), opp(9, -38, -3)};
+  const Vec2 ball(-20, 25);
+  auto pairs = [](const std::vector<Assignment>& a) {
+    std::set<std::pair<int, int>> k;
+    for (const auto& x : a) k.insert({x.marker_unum, x.opponent_unum});
+    return k;
+  };
+  const auto fresh = assign_marks(ms, os, ball, -1, {});
+  EXPECT_EQ(pairs(fresh), (std::set<std::pair<int, int>>{{2, 7}, {3, 9}}));
+  std::vector<Assignment> before = fresh;
+  before[0].opponent_unum = 9;
+  before[1].opponent_unum = 7;
+  EXPECT_EQ(pairs(assign_marks(ms, os, ball, -1, {}, {}, before)), (std::set<std::pair<int, int>>{{2, 9}, {3, 7}}));
+  // Far worse than last cycle's: changed after all.
+  const std::vector<Marker> moved = {marker(2, -38, 6), marker(3, -38, -6)};
+  EXPECT_EQ(pairs(assign_marks(moved, os, ball, -1, {}, {}, before)), (std::set<std::pair<int, int>>{{2, 7}, {3, 9}}));
+}
+
+TEST(MarkingDanger, AnAttackerInOurBoxOutweighsOneInMidfield) {
+  const std::vector<Vec2> none;
+  const Vec2 ball(-45, -20);
+  EXPECT_GT(danger(opp(10, -41, -12), ball, none), 2.5 * danger(opp(4, -13, 14), ball, none));
+}
+
 TEST(MarkingDanger, CloserCentralFreeAndOpenIsMoreDangerous) {
   const Vec2 ball(-20, 20);
   const std::vector<Vec2> none;

@@ -64,3 +64,32 @@ TEST(Neck, SweepsOnceTheBallIsLongGone) {
 
 }  // namespace
 }  // namespace parallax::tactics
+
+namespace parallax::tactics {
+namespace {
+
+world::WorldModel seeing_ball(int unum, bool goalie, const geom::Vec2& me, const geom::Vec2& ball) {
+  world::WorldModel wm("Parallax");
+  wm.on_message(parse("(init l " + std::to_string(unum) + " play_on)"));
+  wm.game().set_goalie(goalie);
+  for (int t = 1; t <= 3; ++t) {
+    wm.on_message(parse(sb(t)));
+    wm.on_message(parse(make_see(t, me, 0.0, ball)));
+  }
+  return wm;
+}
+
+TEST(ViewWidth, TheGoalieNarrowsHisViewWithTheBallNearOurGoal) {
+  EXPECT_EQ(view_width_for(seeing_ball(1, true, {-50, 0}, {-30, 5})), rcss::ViewWidth::kNarrow);
+  EXPECT_EQ(view_width_for(seeing_ball(1, true, {-50, 0}, {0, 5})), rcss::ViewWidth::kNormal);
+  EXPECT_EQ(view_width_for(seeing_ball(4, false, {-45, 0}, {-30, 5})), rcss::ViewWidth::kNormal);
+  // The decision sends the change once, while the server still reports the normal width.
+  TeamDecision d(Formation::default_formation());
+  world::WorldModel wm = seeing_ball(1, true, {-50, 0}, {-30, 5});
+  int changes = 0;
+  for (const auto& c : d.decide(wm)) changes += c.text.rfind("(change_view narrow", 0) == 0;
+  EXPECT_EQ(changes, 1);
+}
+
+}  // namespace
+}  // namespace parallax::tactics
