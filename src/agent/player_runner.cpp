@@ -7,6 +7,7 @@
 #include "agent/player_agent.h"
 #include "agent/runtime_stats.h"
 #include "rcss/parser.h"
+#include "world/reference.h"
 
 namespace parallax::agent {
 
@@ -28,6 +29,7 @@ class PlayerRunner {
     const int code = session_.run([this](std::string_view d) { on_datagram(d); });
     recorder_.flush();
     stats_.print(std::cerr, who());
+    if (reference_.cycles() > 0) reference_.print(std::cerr, who());
     return code;
   }
 
@@ -76,6 +78,7 @@ class PlayerRunner {
       if (opts_.verbose) std::cerr << who() << ": connected\n";
     }
     if (auto* sp = std::get_if<rcss::ServerParamMsg>(&msg)) clock_.set_synch_mode(sp->params.synch_mode);
+    if (auto* fs = std::get_if<rcss::FullStateMsg>(&msg)) truth_ = *fs;  // measurement only
     if (std::holds_alternative<rcss::SenseBodyMsg>(msg)) {
       stats_.on_cycle();
       act(clock_.on_sense_body(agent_.see_interval()));
@@ -104,6 +107,14 @@ class PlayerRunner {
     const auto start = std::chrono::steady_clock::now();
     const auto cmds = agent_.decide();
     for (const auto& e : agent_.take_events()) std::cerr << "event " << who() << " " << e << "\n";
+    // Reference mode: the world model as it decided, against the truth of this cycle.
+    const auto& w = agent_.world();
+    if (truth_ && truth_->time == w.game().time() && w.game().play_mode().kind == rcss::PlayModeKind::kPlayOn) {
+      const auto e = world::compare_to_fullstate(w, *truth_);
+      reference_.add(e);
+      std::cerr << world::reference_line(e) << "\n";
+      truth_.reset();
+    }
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     bool body = false;
@@ -115,6 +126,8 @@ class PlayerRunner {
   }
 
   PlayerOptions opts_;
+  std::optional<rcss::FullStateMsg> truth_;  // the last fullstate (reference mode)
+  world::ReferenceSummary reference_;
   ServerSession session_;
   PlayerAgent agent_;
   DecisionClock clock_;

@@ -60,13 +60,9 @@ bool GameState::on_message(const rcss::Message& msg) {
   } else if (auto* s = std::get_if<rcss::ScoreMsg>(&msg)) {
     our_score_ = s->ours;
     their_score_ = s->theirs;
-  } else if (auto* f = std::get_if<rcss::FullStateMsg>(&msg)) {
-    play_mode_ = f->play_mode;
-    our_score_ = f->our_score;
-    their_score_ = f->their_score;
-    for (const auto& p : f->players)
-      if (valid(p.unum)) (p.side == side_ ? our_types_ : their_types_)[p.unum] = p.type;
   }
+  // A fullstate (server::fullstate_l/r) is the truth, for measurement only (world/reference.h):
+  // nothing of it reaches what the decisions read.
   return play_mode_ != before;
 }
 
