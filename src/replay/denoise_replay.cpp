@@ -318,7 +318,7 @@ void print_table(const ReplayReport& r, std::ostream& out) {
       const ErrorStats all = summarize(e.all);
       out << std::left << std::setw(10) << name << std::setw(11) << kClassNames[c] << std::right
           << std::setw(9) << s.n << std::setw(8) << s.mean << std::setw(8) << s.median << std::setw(8)
-          << s.p90 << std::setw(8) << summarize(e.recent).mean << std::setw(8) << all.mean << std::setw(7) << 100.0 * all.over5 << "%" << std::setw(7)
+          << s.p90 << std::setw(8) << summarize(e.recent).mean << std::setw(8) << all.mean << std::setw(7) << 100.0 * all.over5 << "%" << std::setw(8)
           << (e.expected > 0 ? 100.0 * static_cast<double>(e.all.size()) / static_cast<double>(e.expected) : 0.0) << "%";
       for (int b = 0; b < 4; ++b) out << std::setw(8) << summarize(e.seen_bands[b]).mean;
       out << "\n";
