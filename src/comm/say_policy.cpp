@@ -49,7 +49,8 @@ std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_rece
   const auto& g = wm.game();
   const auto& ball = wm.ball();
   const bool kicked = wm.kicked_now() && wm.ball_kickable();
-  if (kicked || (ball.age == 0 && nearest_teammate_to_ball(wm, 0) == me)) {
+  // Seen this cycle or the last (a normal view sees every other cycle): still as good as ours.
+  if (kicked || (ball.age <= 1 && nearest_teammate_to_ball(wm, 0) == me)) {
     const auto next = wm.ball_next();
     BallReport b;
     b.pos = next.pos;

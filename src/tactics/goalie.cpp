@@ -28,6 +28,8 @@ constexpr double kMaxGuardDepth = 3.0;
 // Body within this of the goal line's direction: the guard steps by omni-dash up to kOmniRange.
 constexpr double kAcrossTolerance = 25.0;
 constexpr double kOmniRange = 8.0;
+// On a shot's path within this: he stays where he is.
+constexpr double kOnPathTolerance = 0.2;
 
 // Moves the goalie to `target` keeping his body across the goal (facing +-90 degrees), so that a
 // sideways step along the line is a plain forward or backward dash with no turn first: a shot
@@ -189,7 +191,25 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
         target.x() = std::max(target.x(), -52.3);
         return goalie_move(wm, target, 0.3, 100.0);
       }
-      if (save) return face(wm, ball);  // already on the path: wait for it
+      if (save) {
+        // Already on the path by the plan: stay on it without turning (a turn to face the ball
+        // cost the last two cycles of a shot that passed 1.4 m from him): a small omni-dash to
+        // the path's point nearest to him, which also takes up the estimate's drift.
+        Vec2 target = save->target;
+        for (std::size_t i = 1; i < shot->path.size(); ++i) {
+          const Vec2 a = shot->path[i - 1], ab = shot->path[i] - a;
+          const double len2 = ab.squaredNorm();
+          const double u = len2 > 1e-12 ? std::clamp((self.pos - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+          const Vec2 q = a + u * ab;
+          if (geom::dist(q, self.pos) < geom::dist(target, self.pos)) target = q;
+        }
+        physics::ReachOptions ro;
+        ro.tolerance = kOnPathTolerance;
+        const auto c = physics::reach_command(sp, type, self_state(wm), target, physics::ReachMode::kOmniDash, ro);
+        if (c.action != physics::BodyAction::kNone) return skills::to_command(c);
+        if (auto stop = skills::stop(make_skill_context(wm))) return *stop;
+        return cmd::turn(0);
+      }
     }
   }
   // A ball he reaches first, in or just outside the area: go and get it.
