@@ -17,6 +17,8 @@ constexpr double kCoverDistance = 6.0;  // the cover this far behind it
 constexpr int kMaxMarkAge = 30;
 // With the ball behind this x the forwards mark too.
 constexpr double kForwardsMarkX = -15.0;
+// Cycles of lookahead last cycle's presser and cover are given to keep their tasks.
+constexpr int kPressKeepCycles = 2;
 constexpr double kDribbleSpeed = 0.7;   // m per cycle of an opponent dribbling at our goal
 constexpr double kRunSpeed = 1.0;       // m per cycle of ours running
 constexpr int kMaxPressLookahead = 30;
@@ -46,7 +48,8 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
   return k;
 }
 
-PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles) {
+PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles,
+                     const PressPlan& previous) {
   struct Cand {
     int k, unum;
     Vec2 spot;
@@ -57,14 +60,24 @@ PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& 
     x.k = press_lookahead(pos, holder, their_cycles, &x.spot);
     c.push_back(x);
   }
-  std::sort(c.begin(), c.end(), [](const Cand& a, const Cand& b) { return a.k != b.k ? a.k < b.k : a.unum < b.unum; });
+  // Each task goes to the fastest, last cycle's holder of the task ranking as if a little faster.
+  auto pick = [&](int keep, int except) {
+    const Cand* best = nullptr;
+    int best_rank = 0;
+    for (const Cand& x : c) {
+      if (x.unum == except) continue;
+      const int rank = x.k - (x.unum != 0 && x.unum == keep ? kPressKeepCycles : 0);
+      if (!best || rank < best_rank || (rank == best_rank && x.unum < best->unum)) best = &x, best_rank = rank;
+    }
+    return best;
+  };
   PressPlan plan;
-  if (!c.empty()) {
-    plan.presser = c[0].unum;
-    plan.press_point = c[0].spot;
+  if (const Cand* p = pick(previous.presser, -1)) {
+    plan.presser = p->unum;
+    plan.press_point = p->spot;
     plan.cover_point = blocking_point(plan.press_point, kOurGoal, kCoverDistance - kPressDistance);
+    if (const Cand* q = pick(previous.cover, p->unum)) plan.cover = q->unum;
   }
-  if (c.size() > 1) plan.cover = c[1].unum;
   return plan;
 }
 
@@ -74,8 +87,7 @@ const Assignment* my_mark(const Situation& s, int unum) {
   return nullptr;
 }
 
-Situation build_situation(const world::WorldModel& wm, const Formation& formation,
-                          const std::vector<Assignment>& previous_marks) {
+Situation build_situation(const world::WorldModel& wm, const Formation& formation, const Situation* previous) {
   const auto& g = wm.game();
   Situation s;
   s.rows = intercept_players(wm);
@@ -118,7 +130,9 @@ Situation build_situation(const world::WorldModel& wm, const Formation& formatio
         s.holder_index = static_cast<int>(i);
       }
     }
-    const PressPlan plan = plan_press(field_players, at, s.their_cycles);
+    PressPlan before;
+    if (previous) before.presser = previous->presser, before.cover = previous->cover;
+    const PressPlan plan = plan_press(field_players, at, s.their_cycles, before);
     s.presser = plan.presser;
     s.press_point = plan.press_point;
     s.cover = plan.cover;
@@ -153,7 +167,8 @@ Situation build_situation(const world::WorldModel& wm, const Formation& formatio
   }
   MarkingOptions mo;
   mo.max_age = kMaxMarkAge;
-  s.marks = assign_marks(markers, opps, ball, s.holder_index, others, mo, previous_marks);
+  s.marks = assign_marks(markers, opps, ball, s.holder_index, others, mo,
+                         previous ? previous->marks : std::vector<Assignment>{});
 
   // The defensive line: the back four's formation line, the ball, and attackers running behind.
   double formation_line = 0.0;
@@ -167,9 +182,12 @@ Situation build_situation(const world::WorldModel& wm, const Formation& formatio
   double runner = 52.5;
   for (const auto& o : wm.opponents()) {
     if (o.age > 10 || o.goalie) continue;
-    // Running at our goal within a few metres of the line: he would be onside behind it.
+    // Running at our goal within a few metres of the line: he would be onside behind it. With
+    // the ball theirs in our half, nobody is left behind the line at all (no offside trap:
+    // their forwards had been receiving in our box behind defenders standing 5-10 m upfield).
     const bool running = o.vel.x() < -0.3 && o.pos.x() < formation_line + 6.0;
-    if (running) runner = std::min(runner, o.pos.x());
+    const bool behind = s.they_win_ball && ball.x() < 0.0 && o.pos.x() < formation_line;
+    if (running || behind) runner = std::min(runner, o.pos.x());
   }
   s.defence_line_x = defence_line(ball, runner, formation_line);
 

@@ -36,9 +36,8 @@ struct Situation {
 };
 
 // Builds the cycle's situation; `self_unum` only names our own row.
-// `previous_marks`: last cycle's marking assignment (kept when nearly as good).
-Situation build_situation(const world::WorldModel& wm, const Formation& formation,
-                          const std::vector<Assignment>& previous_marks = {});
+// `previous`: last cycle's situation (its marks and press plan are kept when nearly as good).
+Situation build_situation(const world::WorldModel& wm, const Formation& formation, const Situation* previous = nullptr);
 
 // The x our back four hold: goal-side of the ball and of the deepest attacker they must keep in
 // front, never deeper than the goal area's front and never ahead of their formation line.
@@ -58,7 +57,11 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
 // Who presses (the smallest lookahead, ties to the lower number, so every teammate computing it
 // from the same positions picks the same player) and who covers (the next), with their points:
 // the cover waits 5 m behind the press point on the way to our goal.
-PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles);
+// `previous`: last cycle's plan; its presser and cover keep their tasks unless another is
+// faster by more than kPressKeepCycles (the tasks had flipped between two players every few
+// cycles, and each flip cost a turn).
+PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles,
+                     const PressPlan& previous = {});
 
 // The assignment for this cycle from the world model's picture.
 const Assignment* my_mark(const Situation& s, int unum);

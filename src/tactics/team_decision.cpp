@@ -420,7 +420,8 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
     last_mode_ = g.play_mode();
     mode_start_cycle_ = g.cycles_sensed();
   }
-  situation_ = build_situation(wm, formation_, situation_.marks);
+  const Situation before = std::move(situation_);
+  situation_ = build_situation(wm, formation_, &before);
   pass_receiver_ = 0;
   heard_receiver_ = wm.heard_pass_receiver(kPasserStandDown).value_or(0);
   remember_passer(wm);

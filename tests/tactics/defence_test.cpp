@@ -34,6 +34,24 @@ TEST(PressPlan, GoalSidePlayerPressesInFrontOfTheDribbleTheSameForEveryOrder) {
   EXPECT_GT(press_lookahead(Vec2(-16.0, 5.5), holder, 2, nullptr), press_lookahead(Vec2(-27.0, 4.0), holder, 2, nullptr));
 }
 
+TEST(PressPlan, LastCyclesPresserKeepsTheTaskUnlessClearlySlower) {
+  const Vec2 holder(-20.0, 5.0);
+  const std::vector<std::pair<int, Vec2>> ours{{3, Vec2(-27.0, 4.0)}, {5, Vec2(-28.0, 7.0)}, {2, Vec2(-40.0, -12.0)}};
+  const PressPlan fresh = plan_press(ours, holder, 2);
+  ASSERT_EQ(fresh.presser, 3);
+  const int k3 = press_lookahead(Vec2(-27.0, 4.0), holder, 2, nullptr);
+  const int k5 = press_lookahead(Vec2(-28.0, 7.0), holder, 2, nullptr);
+  ASSERT_LE(k5 - k3, 2);  // 5 is about as fast
+  PressPlan before;
+  before.presser = 5;
+  before.cover = 3;
+  EXPECT_EQ(plan_press(ours, holder, 2, before).presser, 5);
+  EXPECT_EQ(plan_press(ours, holder, 2, before).cover, 3);
+  // A presser far behind the play gives the task up.
+  before.presser = 2;
+  EXPECT_NE(plan_press(ours, holder, 2, before).presser, 2);
+}
+
 TEST(DefenceLine, DropsWithTheBallAndForRunnersButNotIntoTheGoalArea) {
   const double far_ball = defence_line(Vec2(20.0, 0.0), 52.5, -20.0);
   const double near_ball = defence_line(Vec2(-30.0, 0.0), 52.5, -20.0);
