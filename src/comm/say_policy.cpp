@@ -6,7 +6,6 @@
 namespace parallax::comm {
 
 namespace {
-constexpr int kFreshTeammate = 5;   // cycles: a teammate seen this lately can be compared
 constexpr double kSelfWeight = 1.2; // our own position is known best, but matters less
 // Players seen farther than this are not reported: the sighting's error grows with distance
 // (0.13 m within 10 m, 0.44 m at 20-40 m) and a nearer teammate sees them better.
@@ -20,27 +19,17 @@ geom::Vec2 next_pos(const geom::Vec2& pos, const geom::Vec2& vel, double decay) 
   return pos + vel * (kKeep / std::max(0.1, decay));
 }
 
+// A player's type decay (the default type's while his type is unknown).
+double decay_of(const world::GameState& g, bool mate, int unum) {
+  return g.player_type(mate ? g.our_type_id(unum) : g.their_type_id(unum)).player_decay;
+}
+
 bool speaking_mode(const world::WorldModel& wm) {
   const auto k = wm.game().play_mode().kind;
   return k != rcss::PlayModeKind::kBeforeKickOff && k != rcss::PlayModeKind::kTimeOver &&
          k != rcss::PlayModeKind::kGoal;
 }
 }  // namespace
-
-int nearest_teammate_to_ball(const world::WorldModel& wm, int except) {
-  if (!wm.ball().known()) return 0;
-  const geom::Vec2 ball = wm.ball().pos;
-  int best = 0;
-  double best_d = 1e9;
-  auto consider = [&](int unum, double d) {
-    if (unum == except || unum < 1) return;
-    if (d < best_d - 1e-6 || (std::fabs(d - best_d) <= 1e-6 && unum < best)) best_d = d, best = unum;
-  };
-  if (wm.self().localized) consider(wm.game().unum(), geom::dist(wm.self().pos, ball));
-  for (const auto& t : wm.teammates())
-    if (t.unum > 0 && t.age <= kFreshTeammate) consider(t.unum, geom::dist(t.pos, ball));
-  return best;
-}
 
 std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_receiver) {
   if (!speaking_mode(wm) || !wm.self().localized) return std::nullopt;
@@ -50,7 +39,7 @@ std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_rece
   const auto& ball = wm.ball();
   const bool kicked = wm.kicked_now() && wm.ball_kickable();
   // Seen this cycle or the last (a normal view sees every other cycle): still as good as ours.
-  if (kicked || (ball.age <= 1 && nearest_teammate_to_ball(wm, 0) == me)) {
+  if (kicked || (ball.age <= 1 && world::nearest_teammate_to_ball(wm) == me)) {
     const auto next = wm.ball_next();
     BallReport b;
     b.pos = next.pos;
@@ -65,7 +54,7 @@ std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_rece
       for (const auto& o : wm.opponents())
         if (o.unum > 0 && o.age == 0 && geom::dist(o.pos, ball.pos) < best)
           best = geom::dist(o.pos, ball.pos),
-          b.player = HeardPlayer{false, o.unum, next_pos(o.pos, o.vel, g.player_type(std::max(0, g.their_type_id(o.unum))).player_decay)};
+          b.player = HeardPlayer{false, o.unum, next_pos(o.pos, o.vel, decay_of(g, false, o.unum))};
     }
     return encode(b, max_len);
   }
@@ -80,15 +69,11 @@ std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_rece
   const geom::Vec2 self = wm.self().pos;
   c.push_back({kSelfWeight * geom::dist(self, at),
                HeardPlayer{true, me, next_pos(self, wm.self().vel, g.self_type().player_decay)}});
-  auto decay = [&](bool mate, int unum) {
-    const int id = mate ? g.our_type_id(unum) : g.their_type_id(unum);
-    return g.player_type(id < 0 ? 0 : id).player_decay;
-  };
   for (const auto* list : {&wm.opponents(), &wm.teammates()})
     for (const auto& p : *list) {
       if (p.unum <= 0 || p.age != 0 || geom::dist(p.pos, self) > kReportRange) continue;
       const double score = (p.teammate ? 1.1 : 1.0) * geom::dist(p.pos, at);
-      c.push_back({score, HeardPlayer{p.teammate, p.unum, next_pos(p.pos, p.vel, decay(p.teammate, p.unum))}});
+      c.push_back({score, HeardPlayer{p.teammate, p.unum, next_pos(p.pos, p.vel, decay_of(g, p.teammate, p.unum))}});
     }
   std::sort(c.begin(), c.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
   PlayersReport r;
@@ -97,11 +82,10 @@ std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_rece
 }
 
 int attention_target(const world::WorldModel& wm) {
+  if (!wm.ball().known()) return 0;
   const int me = wm.game().unum();
-  const int nearest = nearest_teammate_to_ball(wm, 0);
-  if (nearest == 0) return 0;
-  if (nearest != me) return nearest;
-  return nearest_teammate_to_ball(wm, me);
+  const int nearest = world::nearest_teammate_to_ball(wm);
+  return nearest != me ? nearest : world::nearest_teammate_to_ball(wm, me);
 }
 
 }  // namespace parallax::comm

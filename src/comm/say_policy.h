@@ -14,10 +14,6 @@
 
 namespace parallax::comm {
 
-// The teammate (number) nearest to the ball by our world model, leaving out `except`; 0 when
-// none is known well enough.
-int nearest_teammate_to_ball(const world::WorldModel& wm, int except);
-
 // This cycle's message, after the commands are known to the world model (on_commands_sent):
 // `pass_receiver` is the teammate a pass kicked this cycle goes to (0: none).
 std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_receiver);

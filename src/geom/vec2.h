@@ -22,6 +22,15 @@ inline double dir_deg(const Vec2& v) {
 
 inline double dist(const Vec2& a, const Vec2& b) { return (a - b).norm(); }
 
+// The point of the segment a-b nearest to p (a itself for a degenerate segment).
+inline Vec2 closest_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  if (len2 <= 1e-12) return a;
+  const double u = (p - a).dot(ab) / len2;
+  return a + (u < 0.0 ? 0.0 : u > 1.0 ? 1.0 : u) * ab;
+}
+
 // v rotated by a degrees (positive towards +y).
 inline Vec2 rotate(const Vec2& v, double a_deg) {
   const double c = std::cos(a_deg * kDeg2Rad), s = std::sin(a_deg * kDeg2Rad);

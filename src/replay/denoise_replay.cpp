@@ -21,6 +21,7 @@
 #include "replay/gz_line_reader.h"
 #include "replay/rcg_reader.h"
 #include "replay/rcl_reader.h"
+#include "world/reference.h"
 #include "world/world_model.h"
 
 namespace parallax::replay {
@@ -190,7 +191,7 @@ void run_job(Job& job, const Truth& truth, const CommandLog* commands, bool want
       if (u != o.unum && mate.enabled()) job.errors.classes[2].expected += 1;
       if (!opp.enabled()) continue;
       job.errors.classes[3].expected += 1;
-      if ((opp.pos - show.ball.pos).norm() < 20.0) job.errors.classes[4].expected += 1;
+      if ((opp.pos - show.ball.pos).norm() < world::kNearBallRange) job.errors.classes[4].expected += 1;
     }
     if (wm.self().localized) add(0, 0, wm.self().pos, me.pos, "self", 0);
     if (wm.ball().known()) add(1, 0, wm.ball().pos, show.ball.pos, "ball", 0);
@@ -204,7 +205,7 @@ void run_job(Job& job, const Truth& truth, const CommandLog* commands, bool want
       const RcgPlayer& tp = show.players[RcgShow::index(other, p.unum)];
       if (!tp.enabled()) continue;
       add(3, 11 + p.unum, p.pos, tp.pos, "o", p.unum);
-      if ((tp.pos - show.ball.pos).norm() < 20.0) add(4, 11 + p.unum, p.pos, tp.pos, nullptr, p.unum);
+      if ((tp.pos - show.ball.pos).norm() < world::kNearBallRange) add(4, 11 + p.unum, p.pos, tp.pos, nullptr, p.unum);
     }
   };
 

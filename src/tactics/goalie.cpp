@@ -92,9 +92,9 @@ std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from)
     for (const auto& o : wm.opponents()) {
       if (o.age > 10) continue;
       // An opponent near the throw's line counts as near him too.
-      const Vec2 to = t.pos - from;
-      const double along = std::clamp((o.pos - from).dot(to) / to.squaredNorm(), 0.0, 1.0);
-      const double lane = geom::dist(o.pos, from + along * to) / std::max(0.3, along);
+      const Vec2 on_line = geom::closest_on_segment(o.pos, from, t.pos);
+      const double along = geom::dist(on_line, from) / geom::dist(t.pos, from);
+      const double lane = geom::dist(o.pos, on_line) / std::max(0.3, along);
       room = std::min({room, geom::dist(o.pos, t.pos), 0.5 * lane});
     }
     const double score = room - 0.05 * d + 0.03 * (t.pos.x() + 52.5);
@@ -197,10 +197,7 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
         // the path's point nearest to him, which also takes up the estimate's drift.
         Vec2 target = save->target;
         for (std::size_t i = 1; i < shot->path.size(); ++i) {
-          const Vec2 a = shot->path[i - 1], ab = shot->path[i] - a;
-          const double len2 = ab.squaredNorm();
-          const double u = len2 > 1e-12 ? std::clamp((self.pos - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-          const Vec2 q = a + u * ab;
+          const Vec2 q = geom::closest_on_segment(self.pos, shot->path[i - 1], shot->path[i]);
           if (geom::dist(q, self.pos) < geom::dist(target, self.pos)) target = q;
         }
         physics::ReachOptions ro;

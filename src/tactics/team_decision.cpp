@@ -62,21 +62,6 @@ bool TeamDecision::our_kickoff(const world::WorldModel& wm) const {
   return conceded_last_goal_;
 }
 
-int TeamDecision::nearest_teammate_to_ball(const world::WorldModel& wm, bool include_goalie) const {
-  const Vec2 ball = wm.ball().pos;
-  int best = wm.game().unum();
-  double best_d = (include_goalie || !wm.game().goalie()) ? geom::dist(wm.self().pos, ball) : 1e9;
-  for (const auto& t : wm.teammates()) {
-    if (t.unum == 0 || t.age > 5 || (!include_goalie && t.goalie)) continue;
-    const double d = geom::dist(t.pos, ball);
-    if (d < best_d - 0.01 || (std::fabs(d - best_d) < 0.01 && t.unum < best)) {
-      best_d = d;
-      best = t.unum;
-    }
-  }
-  return best;
-}
-
 int TeamDecision::teammates_ahead(int* my_cycles) const {
   const int self = situation_.table.self_index();
   if (self < 0) return -1;
@@ -204,7 +189,7 @@ std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel&
   const bool goalie_takes = g.goalie() && (g.play_mode().kind == PlayModeKind::kGoalKick ||
                                            in_our_penalty_area(ball, 0.0));
   const bool taker = g.goalie() ? goalie_takes
-                                : nearest_teammate_to_ball(wm, false) == g.unum() &&
+                                : world::nearest_teammate_to_ball(wm, 0, false) == g.unum() &&
                                       !(in_our_penalty_area(ball, 0.0) &&
                                         g.play_mode().kind != PlayModeKind::kKickOff);
   if (taker_lock_ && !wm.ball_kickable()) {  // kicked already (a goal kick still in the area)

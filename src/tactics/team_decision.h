@@ -59,7 +59,6 @@ class TeamDecision {
   // Runs the self-intercept skill; logs the prediction when an intercept starts.
   std::optional<rcss::Command> intercept(const world::WorldModel& wm, int predicted);
   // The teammate (or we) nearest to the ball, by unum.
-  int nearest_teammate_to_ball(const world::WorldModel& wm, bool include_goalie) const;
   bool our_kickoff(const world::WorldModel& wm) const;
 
   Formation formation_;

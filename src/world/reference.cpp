@@ -5,10 +5,6 @@
 
 namespace parallax::world {
 
-namespace {
-constexpr double kNearBall = 20.0;
-}  // namespace
-
 ReferenceErrors compare_to_fullstate(const WorldModel& wm, const rcss::FullStateMsg& truth) {
   ReferenceErrors e;
   e.time = truth.time;
@@ -25,7 +21,7 @@ ReferenceErrors compare_to_fullstate(const WorldModel& wm, const rcss::FullState
       e.self = geom::dist(wm.self().pos, at);
       continue;
     }
-    const bool near_ball = !ours && geom::dist(at, ball) < kNearBall;
+    const bool near_ball = !ours && geom::dist(at, ball) < kNearBallRange;
     (ours ? e.mates_total : e.opponents_total) += 1;
     if (near_ball) ++e.near_total;
     for (const auto& t : ours ? wm.teammates() : wm.opponents()) {

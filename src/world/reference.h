@@ -12,6 +12,10 @@
 
 namespace parallax::world {
 
+// The opponents that matter most to the decisions: those within this of the ball (m). The
+// reference mode and the replay report score them apart.
+inline constexpr double kNearBallRange = 20.0;
+
 struct ReferenceErrors {
   int time = 0;
   double self = 0;

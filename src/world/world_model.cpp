@@ -81,6 +81,7 @@ void WorldModel::follow_referee() {
   in.estimate_sigma = ball_filter_->pos_sigma();
   in.corner_margin = game_.server().ckick_margin;
   in.ball_size = game_.server().ball_size;
+  in.catcher_size = game_.server().player_size;
   if (catch_side_ && in.mode.kind == rcss::PlayModeKind::kFreeKick && in.mode.side == catch_side_) {
     if (*catch_side_ == game_.side() && game_.goalie()) {
       in.catcher_pos = self_.pos;
@@ -465,15 +466,20 @@ void WorldModel::refresh_public() {
   copy(opps_, opponents_);
 }
 
+namespace {
+// What a heard position starts a new track from: a disc of its error round it.
+Sighting heard_sighting(const Vec2& pos, double sigma) {
+  Sighting s;
+  s.origin = pos;
+  s.band = Band{0, sigma};
+  s.dir_halfwidth = 179;
+  return s;
+}
+}  // namespace
+
 void WorldModel::hear_ball(const Vec2& pos, double sigma, const std::optional<Vec2>& vel) {
   if (!finite(pos) || !(sigma > 0)) return;
-  if (!ball_filter_) {
-    Sighting s;
-    s.origin = pos;
-    s.band = Band{0, sigma};
-    s.dir_halfwidth = 179;
-    ball_filter_ = make_filter(config_.estimator, s, ball_motion());
-  }
+  if (!ball_filter_) ball_filter_ = make_filter(config_.estimator, heard_sighting(pos, sigma), ball_motion());
   // Seen this cycle or the last: a contradicting report is older news than our own eyes.
   ball_filter_->hear(pos, sigma, vel, ball_.age > 1);
   if (ball_.age >= 1000) ball_.age = 999;
@@ -530,11 +536,7 @@ void WorldModel::hear_player(bool teammate, int unum, const Vec2& pos, double si
     Track t;
     t.state.teammate = teammate;
     t.state.unum = unum;
-    Sighting s;
-    s.origin = pos;
-    s.band = Band{0, sigma};
-    s.dir_halfwidth = 179;
-    t.filter = make_filter(config_.estimator, s, player_motion(t));
+    t.filter = make_filter(config_.estimator, heard_sighting(pos, sigma), player_motion(t));
     t.filter->hear(pos, sigma, std::nullopt);
     list.push_back(std::move(t));
     track = &list.back();
@@ -557,6 +559,22 @@ geom::ConvexPolygon WorldModel::player_region(bool teammate, int unum) const {
   for (const auto& t : teammate ? mates_ : opps_)
     if (t.state.unum == unum) return t.filter->region();
   return geom::ConvexPolygon();
+}
+
+int nearest_teammate_to_ball(const WorldModel& wm, int except, bool include_goalie) {
+  const Vec2 ball = wm.ball().pos;
+  const int me = wm.game().unum();
+  int best = me == except ? 0 : me;
+  double best_d = me != except && (include_goalie || !wm.game().goalie()) ? geom::dist(wm.self().pos, ball) : 1e9;
+  for (const auto& t : wm.teammates()) {
+    if (t.unum == 0 || t.unum == except || t.age > 5 || (!include_goalie && t.goalie)) continue;
+    const double d = geom::dist(t.pos, ball);
+    if (d < best_d - 0.01 || (std::fabs(d - best_d) < 0.01 && t.unum < best)) {
+      best_d = d;
+      best = t.unum;
+    }
+  }
+  return best;
 }
 
 bool WorldModel::ball_kickable() const {

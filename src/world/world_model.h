@@ -127,4 +127,10 @@ class WorldModel {
   long heard_pass_cycle_ = -1000;
 };
 
+// The teammate (by number, ourselves included) nearest to the ball estimate, of us and the
+// numbered teammates seen in the last 5 cycles; `except` is left out (0: nobody), goalies too
+// unless `include_goalie`. Ties within 1 cm go to the lower number. When nobody else qualifies:
+// our own number, or 0 when we are `except`.
+int nearest_teammate_to_ball(const WorldModel& wm, int except = 0, bool include_goalie = true);
+
 }  // namespace parallax::world

@@ -151,7 +151,7 @@ TEST(SayPolicy, TheNearestSaysTheBallTheOthersThePlayers) {
   EXPECT_LT(geom::dist(m->ball->pos, near.ball_next().pos), 0.1);
   // A teammate seen right at the ball: he is nearest, we say players, ourselves among them.
   WorldModel far = seeing(6, {-30, 4}, {-10, 5}, Estimator::kDenoiser, " ((p \"Parallax\" 9) 19.1 3 0 0 0 0)");
-  EXPECT_EQ(nearest_teammate_to_ball(far, 0), 9);
+  EXPECT_EQ(world::nearest_teammate_to_ball(far), 9);
   EXPECT_EQ(attention_target(far), 9);
   const auto m2 = decode(*choose_say(far, 0));
   ASSERT_TRUE(m2 && m2->players);

@@ -103,3 +103,17 @@ TEST(ConvexPolygon, DegenerateInputsDoNotCrash) {
 
 }  // namespace
 }  // namespace parallax::geom
+
+namespace parallax::geom {
+namespace {
+
+TEST(ClosestOnSegment, InsideAtEitherEndAndDegenerate) {
+  const Vec2 a(0, 0), b(10, 0);
+  EXPECT_LT(dist(closest_on_segment(Vec2(4, 3), a, b), Vec2(4, 0)), 1e-12);
+  EXPECT_LT(dist(closest_on_segment(Vec2(-2, 1), a, b), a), 1e-12);
+  EXPECT_LT(dist(closest_on_segment(Vec2(15, -1), a, b), b), 1e-12);
+  EXPECT_LT(dist(closest_on_segment(Vec2(3, 3), a, a), a), 1e-12);
+}
+
+}  // namespace
+}  // namespace parallax::geom
