@@ -20,7 +20,7 @@ Options:
   -u, --unum N               start only player N (1 = goalie); numbers are handed out by the
                              server in connection order
   -C, --without-coach        do not start the online coach
-  -f, --formation DIR        formation directory; DIR/default.conf is used (default: formations)
+  -f, --formation DIR        formation directory, one file per situation (default: formations)
       --record DIR           record every received message to DIR/TEAM-N.ocl
       --log-dir DIR          where each process's output goes (default: /tmp/parallax-PORT)
       --version V            protocol version, 18 or 19 (default: 18)
@@ -63,7 +63,7 @@ if [ $# -eq 3 ] && [[ "$3" =~ ^([1-9]|1[0-2])$ ]] && [[ "$1" != -* ]]; then
   goalie=()
   [ "$num" -eq 1 ] && goalie=(--goalie)
   exec "$bin/parallax_player" --config "$here/conf/player.conf" --host "$host" --port 6000 \
-    --formation "$here/formations/default.conf" "${goalie[@]}"
+    --formation "$here/formations" "${goalie[@]}"
 fi
 
 need() { if [ $# -lt 2 ]; then usage >&2; exit 1; fi; }
@@ -96,8 +96,8 @@ done
 is_int "$coach_port" || { echo "start.sh: '$coach_port' is not a number" >&2; exit 1; }
 [ "$number" -ge 0 ] && [ "$number" -le 11 ] || { echo "start.sh: --number must be 0..11" >&2; exit 1; }
 [ "$unum" -le 11 ] || { echo "start.sh: --unum must be 1..11" >&2; exit 1; }
-formation="$formation_dir/default.conf"
-[ -f "$formation" ] || { echo "start.sh: no formation file $formation" >&2; exit 1; }
+formation="$formation_dir"
+[ -f "$formation/normal.conf" ] || { echo "start.sh: no formation files in $formation" >&2; exit 1; }
 
 if [ "${PARALLAX_DRY_RUN:-}" = 1 ]; then  # for tests: print what would start
   echo "host=$host port=$port coach_port=$coach_port team=$team number=$number unum=$unum" \

@@ -74,7 +74,7 @@ ParsedOptions parse_player_options(const std::vector<std::string>& args) {
       ("goalie", po::bool_switch(&o.goalie), "connect as the goalie")
       ("reconnect", po::value(&o.reconnect_unum)->default_value(0),
        "reconnect as this uniform number instead of a new init")
-      ("formation", po::value(&o.formation_file), "formation file (default: built-in 4-3-3)")
+      ("formation", po::value(&o.formation_dir), "formation directory: one file per situation (formation.h; default: the built-in formations)")
       ("estimator", po::value(&o.estimator)->default_value("denoiser"),
        "world-model estimator: denoiser or baseline")
       ("say", po::value(&o.say)->default_value(true),

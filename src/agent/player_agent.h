@@ -14,7 +14,7 @@ namespace parallax::agent {
 class PlayerAgent {
  public:
   // `communicate`: say what we know each cycle and apply what teammates say (comm/).
-  PlayerAgent(world::WorldModel world, tactics::Formation formation, bool communicate = true)
+  PlayerAgent(world::WorldModel world, tactics::FormationSet formation, bool communicate = true)
       : world_(std::move(world)), decision_(std::move(formation)), communicate_(communicate) {}
 
   void on_message(const rcss::Message& msg);

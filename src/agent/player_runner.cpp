@@ -15,7 +15,7 @@ namespace {
 
 class PlayerRunner {
  public:
-  PlayerRunner(const PlayerOptions& opts, tactics::Formation formation)
+  PlayerRunner(const PlayerOptions& opts, tactics::FormationSet formation)
       : opts_(opts),
         session_(opts.session, init_command(opts)),
         agent_(world::WorldModel(opts.team, world_config(opts)), std::move(formation), opts.say),
@@ -139,15 +139,15 @@ class PlayerRunner {
 }  // namespace
 
 int run_player(const PlayerOptions& opts) {
-  tactics::Formation formation = tactics::Formation::default_formation();
-  if (!opts.formation_file.empty()) {
+  tactics::FormationSet formation = tactics::FormationSet::builtin();
+  if (!opts.formation_dir.empty()) {
     std::string error;
-    auto f = tactics::Formation::load(opts.formation_file, error);
+    auto f = tactics::FormationSet::load_dir(opts.formation_dir, error);
     if (!f) {
-      std::cerr << "error: formation " << opts.formation_file << ": " << error << "\n";
+      std::cerr << "error: formation " << error << "\n";
       return 2;
     }
-    formation = *f;
+    formation = std::move(*f);
   }
   PlayerRunner runner(opts, std::move(formation));
   return runner.run();

@@ -15,7 +15,7 @@ struct PlayerOptions {
   bool goalie = false;
   int version = 18;
   int reconnect_unum = 0;  // > 0: (reconnect TEAM N) instead of (init ...)
-  std::string formation_file;  // empty: the built-in formation
+  std::string formation_dir;  // empty: the built-in formations
   std::string record_dir;      // empty: no recording
   std::string estimator = "denoiser";
   bool say = true;  // talk to teammates and listen to them (comm/)

@@ -1,6 +1,7 @@
 #include "tactics/formation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -9,95 +10,168 @@ namespace parallax::tactics {
 using geom::Vec2;
 
 namespace {
-std::optional<Role> parse_role(const std::string& s) {
-  if (s == "goalie") return Role::kGoalie;
-  if (s == "defender") return Role::kDefender;
-  if (s == "midfielder") return Role::kMidfielder;
-  if (s == "forward") return Role::kForward;
-  return std::nullopt;
+constexpr double kMaxX = 52.0, kMaxY = 33.5;  // positions are kept this far inside the lines
 }
 
-const char* kDefaultFormation = R"(
-1  goalie      -50.0   0.0  -50.0   0.0  0.00 0.00  -51.0 -47.0
-2  defender    -15.0  -4.5  -16.0  -6.0  0.45 0.30  -44.0  10.0
-3  defender    -15.0   4.5  -16.0   6.0  0.45 0.30  -44.0  10.0
-4  defender    -13.0 -15.0  -14.0 -18.0  0.45 0.40  -43.0  15.0
-5  defender    -13.0  15.0  -14.0  18.0  0.45 0.40  -43.0  15.0
-6  midfielder  -10.0   0.0   -6.0   0.0  0.55 0.40  -38.0  25.0
-7  midfielder   -5.0 -12.0    0.0 -12.0  0.60 0.50  -30.0  32.0
-8  midfielder   -5.0  12.0    0.0  12.0  0.60 0.50  -30.0  32.0
-9  forward     -1.0 -18.0   12.0 -17.0  0.60 0.55  -15.0  44.0
-10 forward     -0.5   0.0   14.0   0.0  0.60 0.55  -15.0  45.0
-11 forward     -1.0  18.0   12.0  17.0  0.60 0.55  -15.0  44.0
-)";
-}  // namespace
-
-Formation Formation::default_formation() {
-  std::string error;
-  return *parse(kDefaultFormation, error);
-}
-
-std::optional<Formation> Formation::parse(const std::string& text, std::string& error) {
+std::optional<Formation> Formation::from_data(FormationData data, std::string& error) {
+  if (data.samples.empty()) {
+    error = "no samples";
+    return std::nullopt;
+  }
   Formation f;
-  std::array<bool, 12> seen{};
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    std::istringstream ls(line);
-    int unum = 0;
-    std::string role;
-    FormationSlot s;
-    if (!(ls >> unum)) continue;  // blank or comment line
-    if (!(ls >> role >> s.kickoff.x() >> s.kickoff.y() >> s.home.x() >> s.home.y() >>
-          s.follow.x() >> s.follow.y() >> s.min_x >> s.max_x)) {
-      error = "line " + std::to_string(line_no) + ": expected 10 fields";
-      return std::nullopt;
-    }
-    const auto r = parse_role(role);
-    if (!r || unum < 1 || unum > 11) {
-      error = "line " + std::to_string(line_no) + ": bad number or role";
-      return std::nullopt;
-    }
-    s.role = *r;
-    f.slots_[unum] = s;
-    seen[unum] = true;
-  }
-  for (int u = 1; u <= 11; ++u) {
-    if (!seen[u]) {
-      error = "no line for player " + std::to_string(u);
+  if (data.method == FormationMethod::kDelaunay) {
+    std::vector<Vec2> balls;
+    for (const auto& s : data.samples) balls.push_back(s.ball);
+    f.tri_ = geom::Delaunay(std::move(balls));
+    if (f.tri_.triangles().empty() && data.samples.size() >= 3) {
+      error = "the sample ball positions all lie on one line";
       return std::nullopt;
     }
   }
+  f.data_ = std::move(data);
   return f;
 }
 
 std::optional<Formation> Formation::load(const std::string& path, std::string& error) {
   std::ifstream in(path);
   if (!in) {
-    error = "cannot read " + path;
+    error = "cannot read";
     return std::nullopt;
   }
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse(ss.str(), error);
+  auto data = parse_formation(ss.str(), error);
+  if (!data) return std::nullopt;
+  return from_data(std::move(*data), error);
 }
 
 Vec2 Formation::position(int unum, const Vec2& ball) const {
-  const FormationSlot& s = slot(unum);
-  Vec2 p(s.home.x() + s.follow.x() * ball.x(), s.home.y() + s.follow.y() * ball.y());
-  p.x() = std::clamp(p.x(), s.min_x, s.max_x);
-  p.y() = std::clamp(p.y(), -32.0, 32.0);
-  return p;
+  const std::size_t i = index(unum);
+  Vec2 p = data_.samples.front().players[i];
+  if (data_.method == FormationMethod::kDelaunay) {
+    const auto w = tri_.locate(ball);
+    p = Vec2::Zero();
+    for (int k = 0; k < 3; ++k)
+      if (w.index[static_cast<std::size_t>(k)] >= 0)
+        p += w.weight[static_cast<std::size_t>(k)] *
+             data_.samples[static_cast<std::size_t>(w.index[static_cast<std::size_t>(k)])].players[i];
+  }
+  return Vec2(std::clamp(p.x(), -kMaxX, kMaxX), std::clamp(p.y(), -kMaxY, kMaxY));
 }
 
-Vec2 Formation::kickoff_position(int unum, bool our_kickoff) const {
-  Vec2 p = slot(unum).kickoff;
+const char* file_name(Shape s) {
+  switch (s) {
+    case Shape::kBeforeKickOff: return "before-kick-off.conf";
+    case Shape::kNormal: return "normal.conf";
+    case Shape::kOffense: return "offense.conf";
+    case Shape::kDefense: return "defense.conf";
+    case Shape::kSetPlayOurs: return "setplay-our.conf";
+    case Shape::kSetPlayTheirs: return "setplay-opp.conf";
+    case Shape::kKickInOurs: return "kickin-our.conf";
+    case Shape::kGoalKickOurs: return "goal-kick-our.conf";
+    case Shape::kGoalKickTheirs: return "goal-kick-opp.conf";
+    case Shape::kCount: break;
+  }
+  return "";
+}
+
+Shape shape_for(const rcss::PlayMode& mode, rcss::Side our_side, const Vec2& ball, int our_cycles, int their_cycles) {
+  using K = rcss::PlayModeKind;
+  switch (mode.kind) {
+    case K::kBeforeKickOff:
+    case K::kKickOff:
+    case K::kGoal:
+    case K::kFirstHalfOver:
+    case K::kTimeOver:
+    case K::kUnknown:
+      return Shape::kBeforeKickOff;
+    case K::kPlayOn:
+    case K::kDropBall:
+    case K::kPause:
+    case K::kHumanJudge:
+      if (their_cycles >= 0 && (our_cycles < 0 || their_cycles <= our_cycles - 2)) return Shape::kDefense;
+      if (our_cycles >= 0 && (their_cycles < 0 || our_cycles <= their_cycles - 2)) return Shape::kOffense;
+      return Shape::kNormal;
+    default:
+      break;
+  }
+  const std::optional<rcss::Side> owner = mode.ball_owner();
+  const bool ours = owner && *owner == our_side;
+  if (mode.kind == K::kGoalKick) return ours ? Shape::kGoalKickOurs : Shape::kGoalKickTheirs;
+  // A free kick in a penalty area is the goalie's after his catch (or a fault of the other
+  // side there): the shape of a goal kick.
+  const bool in_our_area = ball.x() < -36.0 + 0.5 && std::fabs(ball.y()) < 20.16 + 0.5;
+  const bool in_their_area = ball.x() > 36.0 - 0.5 && std::fabs(ball.y()) < 20.16 + 0.5;
+  if (mode.kind == K::kGoalieCatchBall) return ours ? Shape::kGoalKickOurs : Shape::kGoalKickTheirs;
+  if (mode.kind == K::kKickIn || mode.kind == K::kCornerKick) return ours ? Shape::kKickInOurs : Shape::kSetPlayTheirs;
+  if (ours && in_our_area && mode.kind == K::kFreeKick) return Shape::kGoalKickOurs;
+  if (!ours && in_their_area && mode.kind == K::kFreeKick) return Shape::kGoalKickTheirs;
+  return ours ? Shape::kSetPlayOurs : Shape::kSetPlayTheirs;
+}
+
+std::optional<FormationSet> FormationSet::assemble(std::array<Formation, static_cast<std::size_t>(Shape::kCount)> shapes,
+                                                   std::string& error) {
+  FormationSet set;
+  set.shapes_ = std::move(shapes);
+  const Formation& normal = set.get(Shape::kNormal);
+  if (normal.data().method != FormationMethod::kDelaunay) {
+    error = std::string(file_name(Shape::kNormal)) + ": the normal formation must be DelaunayTriangulation";
+    return std::nullopt;
+  }
+  int goalies = 0;
+  for (int u = 1; u <= 11; ++u) goalies += normal.role(u) == Role::kGoalie;
+  if (goalies != 1) {
+    error = std::string(file_name(Shape::kNormal)) + ": exactly one role must be the goalie (type G)";
+    return std::nullopt;
+  }
+  for (std::size_t s = 0; s < set.shapes_.size(); ++s) {
+    const Formation& f = set.shapes_[s];
+    if (f.data().method != FormationMethod::kDelaunay) continue;
+    for (int u = 1; u <= 11; ++u)
+      if ((f.role(u) == Role::kGoalie) != (normal.role(u) == Role::kGoalie)) {
+        error = std::string(file_name(static_cast<Shape>(s))) + ": the goalie is not player " +
+                std::to_string(set.goalie_unum()) + " as in " + file_name(Shape::kNormal);
+        return std::nullopt;
+      }
+  }
+  return set;
+}
+
+FormationSet FormationSet::builtin() {
+  std::array<Formation, static_cast<std::size_t>(Shape::kCount)> shapes;
+  std::string error;
+  for (std::size_t s = 0; s < shapes.size(); ++s)
+    shapes[s] = *Formation::from_data(builtin_formation_data(static_cast<Shape>(s)), error);
+  return *assemble(std::move(shapes), error);
+}
+
+std::optional<FormationSet> FormationSet::load_dir(const std::string& dir, std::string& error) {
+  std::array<Formation, static_cast<std::size_t>(Shape::kCount)> shapes;
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    const std::string path = dir + "/" + file_name(static_cast<Shape>(s));
+    std::string why;
+    auto f = Formation::load(path, why);
+    if (!f) {
+      error = path + ": " + why;
+      return std::nullopt;
+    }
+    shapes[s] = std::move(*f);
+  }
+  auto set = assemble(std::move(shapes), error);
+  if (!set) error = dir + "/" + error;
+  return set;
+}
+
+int FormationSet::goalie_unum() const {
+  for (int u = 1; u <= 11; ++u)
+    if (role(u) == Role::kGoalie) return u;
+  return 1;
+}
+
+Vec2 FormationSet::kickoff_position(int unum, bool our_kickoff) const {
+  Vec2 p = get(Shape::kBeforeKickOff).position(unum, Vec2::Zero());
   p.x() = std::min(p.x(), -0.5);
-  if (!our_kickoff && p.norm() < 9.5) p = p.normalized() * 9.5;  // centre circle is theirs
+  if (!our_kickoff && p.norm() < 9.5) p = p.normalized() * 9.5;  // the centre circle is theirs
   if (!our_kickoff && p.x() > -0.5) p.x() = -0.5;
   return p;
 }

@@ -87,7 +87,7 @@ const Assignment* my_mark(const Situation& s, int unum) {
   return nullptr;
 }
 
-Situation build_situation(const world::WorldModel& wm, const Formation& formation, const Situation* previous) {
+Situation build_situation(const world::WorldModel& wm, const FormationSet& formations, const Situation* previous) {
   const auto& g = wm.game();
   Situation s;
   s.rows = intercept_players(wm);
@@ -102,6 +102,8 @@ Situation build_situation(const world::WorldModel& wm, const Formation& formatio
   s.they_win_ball = s.their_cycles >= 0 && (s.our_cycles < 0 || s.their_cycles < s.our_cycles);
 
   const Vec2 ball = wm.ball().pos;
+  s.shape = shape_for(g.play_mode(), g.side(), ball, s.our_cycles, s.their_cycles);
+  const Formation& formation = formations.get(s.shape);
   // Our positions as we know them (ourselves exactly, teammates from the world model, the long
   // unseen at their formation spot), so that every teammate reasons from nearly the same picture.
   std::vector<std::pair<int, Vec2>> field_players;
@@ -146,7 +148,7 @@ Situation build_situation(const world::WorldModel& wm, const Formation& formatio
   std::vector<Vec2> others;
   const bool forwards_mark = ball.x() < kForwardsMarkX;
   for (int u = 1; u <= 11; ++u) {
-    const Role role = formation.slot(u).role;
+    const Role role = formations.role(u);
     const bool marks = (role == Role::kDefender || role == Role::kMidfielder || (forwards_mark && role == Role::kForward)) &&
                        u != s.presser && u != s.cover;
     if (marks)
@@ -174,7 +176,7 @@ Situation build_situation(const world::WorldModel& wm, const Formation& formatio
   double formation_line = 0.0;
   int defenders = 0;
   for (int u = 2; u <= 11; ++u)
-    if (formation.slot(u).role == Role::kDefender) {
+    if (formations.role(u) == Role::kDefender) {
       formation_line += formation.position(u, ball).x();
       ++defenders;
     }

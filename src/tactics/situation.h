@@ -15,6 +15,8 @@
 namespace parallax::tactics {
 
 struct Situation {
+  // The formation for this cycle's play mode and who wins the ball (formation.h shape_for).
+  Shape shape = Shape::kNormal;
   physics::InterceptTable table;
   std::vector<physics::InterceptPlayer> rows;  // the table's input; self first
 
@@ -37,7 +39,7 @@ struct Situation {
 
 // Builds the cycle's situation; `self_unum` only names our own row.
 // `previous`: last cycle's situation (its marks and press plan are kept when nearly as good).
-Situation build_situation(const world::WorldModel& wm, const Formation& formation, const Situation* previous = nullptr);
+Situation build_situation(const world::WorldModel& wm, const FormationSet& formations, const Situation* previous = nullptr);
 
 // The x our back four hold: goal-side of the ball and of the deepest attacker they must keep in
 // front, never deeper than the goal area's front and never ahead of their formation line.

@@ -17,7 +17,8 @@ double support_push(Role role) {
     case Role::kForward: return 10.0;
     case Role::kMidfielder: return 7.0;
     case Role::kDefender: return 4.0;
-    case Role::kGoalie: return 0.0;
+    case Role::kGoalie:
+    case Role::kUnknown: return 0.0;
   }
   return 0.0;
 }

@@ -155,7 +155,7 @@ std::optional<rcss::Command> TeamDecision::position(const world::WorldModel& wm,
 
 std::optional<rcss::Command> TeamDecision::before_kick_off(const world::WorldModel& wm) {
   const bool ours = our_kickoff(wm);
-  Vec2 target = formation_.kickoff_position(wm.game().unum(), ours);
+  Vec2 target = formations_.kickoff_position(wm.game().unum(), ours);
   if (geom::dist(wm.self().pos, target) > 1.0 || !wm.self().localized)
     return cmd::move(target.x(), target.y());
   // The kick-off is on the centre spot, wherever the ball is now (after a goal, in a net).
@@ -199,7 +199,7 @@ std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel&
   if (g.goalie() && goalie_takes) return goalie_with_ball(wm, goalie_mem_, mode_start_cycle_);
   if (!taker) {
     if (g.goalie()) return goalie_play(wm);
-    return position(wm, formation_.position(g.unum(), ball));
+    return position(wm, shape().position(g.unum(), ball));
   }
   if (wm.ball_kickable()) {
     const long waited = g.cycles_sensed() - mode_start_cycle_;
@@ -218,7 +218,7 @@ std::optional<rcss::Command> TeamDecision::their_set_play(const world::WorldMode
   const auto& g = wm.game();
   if (g.goalie()) return goalie_play(wm);
   const Vec2 ball = wm.ball().pos;
-  Vec2 target = formation_.position(g.unum(), ball);
+  Vec2 target = shape().position(g.unum(), ball);
   // Keep 9.15 m (plus a margin for our estimate) from the ball, and out of their penalty area at
   // their goal kick.
   const double keep = g.server().offside_kick_margin + 1.0;
@@ -268,7 +268,7 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
     if (away.norm() < kTakerKeepAway + 0.5) {  // too close: step straight away from it
       if (auto c = go_to(wm, ball + away_dir * (kTakerKeepAway + 1.0), 0.3, 100.0)) return c;
     }
-    Vec2 target = formation_.position(g.unum(), ball);
+    Vec2 target = shape().position(g.unum(), ball);
     if (geom::dist(target, ball) < kTakerKeepAway) target = ball + away_dir * kTakerKeepAway;
     return position(wm, target);
   }
@@ -286,10 +286,10 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
   // below decides who confronts the holder.
   if (fastest && (!s.they_win_ball || my_cycles <= s.their_cycles + 2)) return intercept(wm, my_cycles);
   const Vec2 ball = wm.ball().pos;
-  Vec2 target = formation_.position(g.unum(), ball);
+  Vec2 target = shape().position(g.unum(), ball);
   if (s.they_win_ball) {
     const DefenceTarget d =
-        defence_target(s, g.unum(), formation_.slot(g.unum()).role, target, ball, my_cycles);
+        defence_target(s, g.unum(), formations_.role(g.unum()), target, ball, my_cycles);
     // The log names each change of task (and of the opponent marked), for the match's review.
     const Assignment* mark = d.task == DefenceTask::kMark ? my_mark(s, g.unum()) : nullptr;
     const int marked = mark ? (mark->opponent_unum > 0 ? mark->opponent_unum : 99) : 0;
@@ -313,7 +313,7 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
     const Vec2 ball_at = s.table.fastest_teammate() >= 0
                              ? s.table.results()[static_cast<std::size_t>(s.table.fastest_teammate())].ball_pos
                              : ball;
-    target = support_position(target, formation_.slot(g.unum()).role, ball_at, s.offside_line_x, opps);
+    target = support_position(target, formations_.role(g.unum()), ball_at, s.offside_line_x, opps);
   }
   // Stay onside: not beyond the second-last opponent or the ball, whichever is further.
   target.x() = std::min(target.x(), s.offside_line_x - 0.8);
@@ -338,7 +338,7 @@ std::optional<rcss::Command> TeamDecision::body_command(const world::WorldModel&
   if (kind == PlayModeKind::kPlayOn || kind == PlayModeKind::kDropBall) return play_on(wm);
   if (g.our_set_play()) return our_set_play(wm);
   if (g.their_set_play()) return their_set_play(wm);
-  return position(wm, formation_.position(g.unum(), wm.ball().pos));
+  return position(wm, shape().position(g.unum(), wm.ball().pos));
 }
 
 rcss::ViewWidth view_width_for(const world::WorldModel& wm) {
@@ -406,7 +406,7 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
     mode_start_cycle_ = g.cycles_sensed();
   }
   const Situation before = std::move(situation_);
-  situation_ = build_situation(wm, formation_, &before);
+  situation_ = build_situation(wm, formations_, &before);
   pass_receiver_ = 0;
   heard_receiver_ = wm.heard_pass_receiver(kPasserStandDown).value_or(0);
   remember_passer(wm);

@@ -27,7 +27,7 @@ rcss::ViewWidth view_width_for(const world::WorldModel& wm);
 
 class TeamDecision {
  public:
-  explicit TeamDecision(Formation formation) : formation_(std::move(formation)) {}
+  explicit TeamDecision(FormationSet formations) : formations_(std::move(formations)) {}
 
   std::vector<rcss::Command> decide(const world::WorldModel& wm);
   // Notable decisions since the last call (e.g. "intercept time T predicted N"), for the log.
@@ -61,7 +61,9 @@ class TeamDecision {
   // The teammate (or we) nearest to the ball, by unum.
   bool our_kickoff(const world::WorldModel& wm) const;
 
-  Formation formation_;
+  // This cycle's formation (chosen in build_situation).
+  const Formation& shape() const { return formations_.get(situation_.shape); }
+  FormationSet formations_;
   Situation situation_;  // rebuilt every decision: intercept table, press, marks, lines
   GoalieMemory goalie_mem_;
   RunProfiles run_profiles_;  // per player type, for the on-ball search's ball race

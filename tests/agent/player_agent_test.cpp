@@ -32,7 +32,7 @@ void feed(PlayerAgent& agent, const std::string& line) {
 
 // A short scripted conversation: init, a see in before_kick_off, then play_on.
 TEST(PlayerAgent, MovesBeforeKickOffAndActsEveryPlayOnCycle) {
-  PlayerAgent agent(world::WorldModel("Parallax"), tactics::Formation::default_formation());
+  PlayerAgent agent(world::WorldModel("Parallax"), tactics::FormationSet::builtin());
   feed(agent, "(init l 9 before_kick_off)");
   feed(agent,
        "(sense_body 0 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) "

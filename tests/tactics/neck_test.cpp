@@ -46,7 +46,7 @@ world::WorldModel ball_lost_for(int unseen) {
 TEST(Neck, KeepsLookingAtTheEstimateOfABallLostLately) {
   const world::WorldModel wm = ball_lost_for(4);
   ASSERT_EQ(wm.ball().age, 4);
-  TeamDecision decision(Formation::default_formation());
+  TeamDecision decision(FormationSet::builtin());
   const Look l = look(decision.decide(wm));
   ASSERT_TRUE(l.neck.has_value());
   const double expected = geom::dir_deg(wm.ball().pos - wm.self().pos) - wm.self().body;
@@ -56,7 +56,7 @@ TEST(Neck, KeepsLookingAtTheEstimateOfABallLostLately) {
 TEST(Neck, SweepsOnceTheBallIsLongGone) {
   const world::WorldModel wm = ball_lost_for(15);
   ASSERT_GT(wm.ball().age, 12);
-  TeamDecision decision(Formation::default_formation());
+  TeamDecision decision(FormationSet::builtin());
   const Look l = look(decision.decide(wm));
   ASSERT_TRUE(l.neck.has_value());
   EXPECT_NEAR(std::fabs(*l.neck), 60.0, 1e-6);
@@ -84,7 +84,7 @@ TEST(ViewWidth, TheGoalieNarrowsHisViewWithTheBallNearOurGoal) {
   EXPECT_EQ(view_width_for(seeing_ball(1, true, {-50, 0}, {0, 5})), rcss::ViewWidth::kNormal);
   EXPECT_EQ(view_width_for(seeing_ball(4, false, {-45, 0}, {-30, 5})), rcss::ViewWidth::kNormal);
   // The decision sends the change once, while the server still reports the normal width.
-  TeamDecision d(Formation::default_formation());
+  TeamDecision d(FormationSet::builtin());
   world::WorldModel wm = seeing_ball(1, true, {-50, 0}, {-30, 5});
   int changes = 0;
   for (const auto& c : d.decide(wm)) changes += c.text.rfind("(change_view narrow", 0) == 0;

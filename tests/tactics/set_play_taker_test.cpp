@@ -24,7 +24,7 @@ TEST(SetPlayTaker, NoTouchAfterADashUntilSomeoneElseTouches) {
   world::WorldModel wm("Parallax");
   wm.on_message(parse("(init l 7 before_kick_off)"));
   wm.on_message(parse("(hear 1 referee free_kick_l)"));
-  TeamDecision decision(Formation::default_formation());
+  TeamDecision decision(FormationSet::builtin());
   int t = 1;
   // Our free kick, the ball at his feet: after the wait he kicks.
   bool kicked = false;
@@ -69,7 +69,7 @@ TEST(GoalieDecision, CatchesABallInReachInsideTheArea) {
   world::WorldModel wm("Parallax");
   wm.game().set_goalie(true);
   wm.on_message(parse("(init l 1 play_on)"));
-  TeamDecision decision(Formation::default_formation());
+  TeamDecision decision(FormationSet::builtin());
   std::vector<rcss::Command> cmds;
   wm.on_message(parse(sb(1)));
   wm.on_message(parse(make_see(1, me, 0.0, me + geom::Vec2(0.8, 0.2))));
