@@ -35,6 +35,7 @@ file(GLOB PARALLAX_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/tactics/*.cpp
   ${CMAKE_SOURCE_DIR}/src/play/*.cpp
   ${CMAKE_SOURCE_DIR}/src/comm/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/coach/*.cpp
   ${CMAKE_SOURCE_DIR}/src/agent/*.cpp
   ${CMAKE_SOURCE_DIR}/src/net/*.cpp
   ${CMAKE_SOURCE_DIR}/src/replay/*.cpp

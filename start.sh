@@ -58,7 +58,8 @@ if [ $# -eq 3 ] && [[ "$3" =~ ^([1-9]|1[0-2])$ ]] && [[ "$1" != -* ]]; then
   here="$(pwd)"
   bin="$(find_bin)"
   if [ "$num" -eq 12 ]; then
-    exec "$bin/parallax_coach" --config "$here/conf/coach.conf" --host "$host" --port 6002
+    exec "$bin/parallax_coach" --config "$here/conf/coach.conf" --host "$host" --port 6002 \
+      --formation "$here/formations"
   fi
   goalie=()
   [ "$num" -eq 1 ] && goalie=(--goalie)
@@ -139,7 +140,8 @@ else
 fi
 if $with_coach && [ "$unum" -eq 0 ]; then
   sleep 0.2
-  launch coach "$bin/parallax_coach" --config "$here/conf/coach.conf" "${common[@]}" --port "$coach_port"
+  launch coach "$bin/parallax_coach" --config "$here/conf/coach.conf" "${common[@]}" --port "$coach_port" \
+    --formation "$formation"
 fi
 echo "start.sh: started ${#pids[@]} processes for $team on $host:$port (logs in $log_dir)"
 if $wait; then wait; fi

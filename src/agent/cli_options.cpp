@@ -100,6 +100,8 @@ ParsedOptions parse_coach_options(const std::vector<std::string>& args) {
   std::string config;
   po::options_description d("parallax_coach options");
   add_common(d, o.session, o.team, o.version, o.record_dir, config, 6002);
+  d.add_options()("formation", po::value(&o.formation_dir),
+                  "formation directory whose roles the type choice serves (default: the built-in formations)");
   out.error = run_parser(args, d, config, out.help);
   if (!out.help.empty() || !out.error.empty()) return out;
   o.session.who = o.team + " coach";

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "agent/message_recorder.h"
+#include "coach/coach_decision.h"
 #include "rcss/commands.h"
 #include "rcss/parser.h"
 #include "world/game_state.h"
@@ -10,6 +11,17 @@
 namespace parallax::agent {
 
 int run_coach(const CoachOptions& opts) {
+  tactics::FormationSet formations = tactics::FormationSet::builtin();
+  if (!opts.formation_dir.empty()) {
+    std::string error;
+    auto f = tactics::FormationSet::load_dir(opts.formation_dir, error);
+    if (!f) {
+      std::cerr << "error: formation " << error << "\n";
+      return 2;
+    }
+    formations = std::move(*f);
+  }
+  coach::CoachDecision decision(std::move(formations));
   ServerSession session(opts.session, rcss::cmd::init_coach(opts.team, opts.version).text);
   MessageRecorder recorder(opts.record_dir, opts.team);
   world::GameState game(opts.team);
@@ -31,6 +43,8 @@ int run_coach(const CoachOptions& opts) {
       std::cerr << "warning: coach: server said (error " << err->text << ")\n";
     }
     game.on_message(*r.message);
+    for (const auto& c : decision.on_message(*r.message, game)) session.send(c.text);
+    for (const auto& e : decision.take_events()) std::cerr << "coach " << e << "\n";
     if (std::holds_alternative<rcss::CoachInitMsg>(*r.message)) {
       session.mark_connected();
       recorder.open("coach");
@@ -42,7 +56,8 @@ int run_coach(const CoachOptions& opts) {
     }
   });
   recorder.flush();
-  std::cerr << "stats " << opts.team << "-coach: unparsed messages " << unparsed << "\n";
+  std::cerr << "stats " << opts.team << "-coach: unparsed messages " << unparsed << ", type changes sent "
+            << decision.changes_sent() << ", refused " << decision.changes_refused() << "\n";
   return code;
 }
 

@@ -1,5 +1,6 @@
 // The online coach: connects on the online-coach port, watches with (eye on) so it can answer
-// (think) in synch mode, records what it receives, and otherwise stays quiet for now.
+// (think) in synch mode, records what it receives, and sends what coach::CoachDecision decides
+// (heterogeneous types before kick-off, substitutions of tired players).
 #pragma once
 
 #include <string>
@@ -13,6 +14,7 @@ struct CoachOptions {
   std::string team = "Parallax";
   int version = 18;
   std::string record_dir;
+  std::string formation_dir;  // roles for the type choice; empty: the built-in formations
 };
 
 int run_coach(const CoachOptions& opts);

@@ -29,6 +29,11 @@ class PlayerRunner {
     const int code = session_.run([this](std::string_view d) { on_datagram(d); });
     recorder_.flush();
     stats_.print(std::cerr, who());
+    // The player types as this player learnt them from the server (change_player_type).
+    const auto& g = agent_.world().game();
+    std::cerr << "types " << who() << ":";
+    for (int u = 1; u <= 11; ++u) std::cerr << " " << u << "=" << g.our_type_id(u);
+    std::cerr << "\n";
     if (reference_.cycles() > 0) reference_.print(std::cerr, who());
     return code;
   }

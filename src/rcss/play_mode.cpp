@@ -79,6 +79,9 @@ bool PlayMode::is_set_play_for(Side s) const {
     case PlayModeKind::kOffside:
     case PlayModeKind::kFoulCharge:
     case PlayModeKind::kFoulPush:
+    case PlayModeKind::kFoulMultipleAttack:
+    case PlayModeKind::kFoulBallOut:
+    case PlayModeKind::kPenaltyKick:
     case PlayModeKind::kBackPass:
     case PlayModeKind::kFreeKickFault:
     case PlayModeKind::kCatchFault:

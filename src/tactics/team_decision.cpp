@@ -12,6 +12,8 @@
 #include "tactics/defence.h"
 #include "tactics/look.h"
 #include "tactics/on_ball.h"
+#include "tactics/penalty.h"
+#include "tactics/play_mode_task.h"
 #include "tactics/skill_bridge.h"
 #include "tactics/support.h"
 
@@ -322,10 +324,9 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
 
 std::optional<rcss::Command> TeamDecision::body_command(const world::WorldModel& wm) {
   const auto& g = wm.game();
-  const auto kind = g.play_mode().kind;
-  if (kind == PlayModeKind::kBeforeKickOff || kind == PlayModeKind::kGoal)
-    return before_kick_off(wm);
-  if (kind == PlayModeKind::kTimeOver) return std::nullopt;
+  const ModeTask task = mode_task(g.play_mode(), g.side());
+  if (task == ModeTask::kKickOffPlaces) return before_kick_off(wm);
+  if (task == ModeTask::kIdle) return std::nullopt;
   if (!wm.self().localized) return cmd::turn(60);
   // Lost (neither seen nor heard of lately): look round for it.
   if (!wm.ball().known() || wm.ball().info_age() > 20) return cmd::turn(60);
@@ -335,9 +336,16 @@ std::optional<rcss::Command> TeamDecision::body_command(const world::WorldModel&
     const double rel = geom::angle_diff_deg(geom::dir_deg(wm.ball().pos - wm.self().pos), wm.self().body);
     if (std::fabs(rel) > 90.0 + kViewHalfSafe) return cmd::turn(rel);
   }
-  if (kind == PlayModeKind::kPlayOn || kind == PlayModeKind::kDropBall) return play_on(wm);
-  if (g.our_set_play()) return our_set_play(wm);
-  if (g.their_set_play()) return their_set_play(wm);
+  switch (task) {
+    case ModeTask::kPlay: return play_on(wm);
+    case ModeTask::kOurRestart: return our_set_play(wm);
+    case ModeTask::kTheirRestart: return their_set_play(wm);
+    case ModeTask::kPenaltyOurs: return penalty_play(wm, true, penalty_taker(our_penalty_kicks_));
+    case ModeTask::kPenaltyTheirs:
+    case ModeTask::kPenaltyBetween: return penalty_play(wm, false, 0);
+    case ModeTask::kKickOffPlaces:
+    case ModeTask::kIdle: break;
+  }
   return position(wm, shape().position(g.unum(), wm.ball().pos));
 }
 
@@ -402,6 +410,7 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
   const auto& g = wm.game();
   if (g.play_mode() != last_mode_) {
     if (g.play_mode().kind == PlayModeKind::kGoal) conceded_last_goal_ = g.play_mode().side != g.side();
+    if (g.play_mode().kind == PlayModeKind::kPenaltySetup && g.play_mode().side == g.side()) ++our_penalty_kicks_;
     last_mode_ = g.play_mode();
     mode_start_cycle_ = g.cycles_sensed();
   }

@@ -100,6 +100,7 @@ class TeamDecision {
   int last_body_turn_sign_ = 1;
   int neck_scan_ = 1;
   bool conceded_last_goal_ = false;
+  int our_penalty_kicks_ = 0;  // shoot-out kicks of ours so far (the current one included)
 };
 
 }  // namespace parallax::tactics
