@@ -121,7 +121,7 @@ std::vector<rcss::Command> CoachDecision::on_message(const rcss::Message& msg, c
   }
   if (tired == 0) return {};
   const auto change = substitute(game.server(), types_, formations_, tired, limits(game));
-  if (!change) return {};
+  if (!change || game.player_type(change->type).real_speed_max(game.server()) < kMinSubstituteSpeed) return {};
   ++subs_made_;
   substituted_[static_cast<std::size_t>(tired)] = true;  // once each: a fresh player lasts the match
   return send({*change}, game, "substitute");

@@ -48,10 +48,14 @@ std::optional<rcss::Command> penalty_play(const world::WorldModel& wm, bool our_
       return face(wm, ball);
     }
     const auto& sp = g.server();
-    if (wm.ball().age <= 1) {
+    // A catch outside the shoot-out goal's penalty area is a foul (a goal): there he kicks it
+    // away to the side instead.
+    const bool in_area = std::fabs(ball.x()) > 36.0 + 0.5 && std::fabs(ball.y()) < 20.16 - 0.5;
+    if (wm.ball().age <= 1 && in_area) {
       const CatchChance c = best_catch(sp, g.self_type(), wm.self().pos, wm.self().body, ball);
       if (c.probability > 0.3) return cmd::catch_ball(c.dir);
     }
+    if (wm.ball_kickable()) return kick_to(wm, Vec2(gx - sign * 20.0, ball.y() >= 0.0 ? 34.0 : -34.0), sp.ball_speed_max);
     // A moving shot: the intercept skill puts him on its path. A ball being dribbled in: stand
     // on its line to the goal centre, a third of the way out (narrowing the angle).
     if (wm.ball().vel.norm() > 1.0) {

@@ -201,7 +201,13 @@ std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel&
   if (g.goalie() && goalie_takes) return goalie_with_ball(wm, goalie_mem_, mode_start_cycle_);
   if (!taker) {
     if (g.goalie()) return goalie_play(wm);
-    return position(wm, shape().position(g.unum(), ball));
+    Vec2 target = shape().position(g.unum(), ball);
+    // Onside for the restart's kick, except where the rules have no offside (rcssserver
+    // OffsideRef: kick-ins, corners, goal kicks).
+    const auto kind = g.play_mode().kind;
+    if (kind != PlayModeKind::kKickIn && kind != PlayModeKind::kCornerKick && kind != PlayModeKind::kGoalKick)
+      target.x() = std::min(target.x(), situation_.offside_line_x - 1.0);
+    return position(wm, target);
   }
   if (wm.ball_kickable()) {
     const long waited = g.cycles_sensed() - mode_start_cycle_;
@@ -221,6 +227,14 @@ std::optional<rcss::Command> TeamDecision::their_set_play(const world::WorldMode
   if (g.goalie()) return goalie_play(wm);
   const Vec2 ball = wm.ball().pos;
   Vec2 target = shape().position(g.unum(), ball);
+  // The likely receivers covered: a marker takes his mark's goal-side spot (the marking of
+  // play on, from the same situation); the others keep their set-play formation spot.
+  if (const Assignment* mark = my_mark(situation_, g.unum())) {
+    int cycles = 0;
+    teammates_ahead(&cycles);
+    const DefenceTarget d = defence_target(situation_, g.unum(), formations_.role(g.unum()), target, ball, cycles);
+    if (d.task == DefenceTask::kMark && mark->opponent_index >= 0) target = d.pos;
+  }
   // Keep 9.15 m (plus a margin for our estimate) from the ball, and out of their penalty area at
   // their goal kick.
   const double keep = g.server().offside_kick_margin + 1.0;
