@@ -164,6 +164,19 @@ class Analyser {
     const rcss::PlayMode prev_mode = i > 0 ? log_.shows[i - 1].playmode : rcss::PlayMode{};
     const bool mode_changed = i > 0 && cur.playmode != prev_mode;
     if (mode_changed || i == 0) count_mode(cur.playmode);
+    if (mode_changed && cur.playmode.kind == PlayModeKind::kDropBall && prev_mode.side) {
+      switch (prev_mode.kind) {  // a restart nobody took within drop_ball_time
+        case PlayModeKind::kKickOff:
+        case PlayModeKind::kKickIn:
+        case PlayModeKind::kCornerKick:
+        case PlayModeKind::kGoalKick:
+        case PlayModeKind::kFreeKick:
+        case PlayModeKind::kIndirectFreeKick:
+          ++out_.team(*prev_mode.side == rcss::Side::kRight ? 'r' : 'l').set_play_timeouts;
+          break;
+        default: break;
+      }
+    }
     std::vector<Touch> touches = i > 0 ? touches_at(i) : std::vector<Touch>{};
     std::optional<Stop> stop;
     if (mode_changed) stop = stop_of(cur.playmode);

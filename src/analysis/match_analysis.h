@@ -125,6 +125,7 @@ struct TeamStats {
   int tackles = 0, tackles_won = 0, tackles_lost = 0, fouls = 0;
   int offsides = 0, free_kick_faults = 0, back_passes = 0, catch_faults = 0, yellow_cards = 0,
       red_cards = 0;
+  int set_play_timeouts = 0;  // the side's restarts not taken in time (followed by drop_ball)
   int catches = 0;
   std::map<std::string, int> set_plays;  // restarts awarded to the side, by kind
   std::array<PlayerStats, 11> players{};

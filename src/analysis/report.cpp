@@ -87,6 +87,7 @@ json team_json(const TeamStats& t) {
   j["free_kick_faults"] = t.free_kick_faults;
   j["back_passes"] = t.back_passes;
   j["catch_faults"] = t.catch_faults;
+  j["set_play_timeouts"] = t.set_play_timeouts;
   j["catches"] = t.catches;
   j["yellow_cards"] = t.yellow_cards;
   j["red_cards"] = t.red_cards;

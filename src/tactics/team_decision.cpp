@@ -434,7 +434,13 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
   heard_receiver_ = wm.heard_pass_receiver(kPasserStandDown).value_or(0);
   remember_passer(wm);
   if (g.play_mode().kind != PlayModeKind::kPlayOn) {
-    goalie_mem_.last_kicker = goalie_mem_.kicker_before_last = Kicker::kNone;
+    // A restart's kick is the restarting side's, seen or not: after our kick-in to the goalie
+    // (its kick unseen by him) he had caught the ball, a back pass.
+    const ModeTask task = mode_task(g.play_mode(), g.side());
+    const Kicker restarter = task == ModeTask::kOurRestart ? Kicker::kTeammate
+                             : task == ModeTask::kTheirRestart ? Kicker::kOpponent : Kicker::kNone;
+    if (goalie_mem_.last_kicker != Kicker::kSelf || restarter != Kicker::kTeammate) goalie_mem_.last_kicker = restarter;
+    goalie_mem_.kicker_before_last = Kicker::kNone;
   } else if (const Kicker k = ball_toucher(wm); k != Kicker::kNone && k != goalie_mem_.last_kicker) {
     goalie_mem_.kicker_before_last = goalie_mem_.last_kicker;
     goalie_mem_.last_kicker = k;

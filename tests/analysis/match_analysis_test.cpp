@@ -304,6 +304,22 @@ TEST(MatchAnalysis, OffsidePass) {
   EXPECT_EQ(m.left.players[10].touches, 0);
 }
 
+TEST(MatchAnalysis, RestartNotTakenInTimeIsATimeOut) {
+  LogBuilder b;
+  b.step(2);
+  b.mode("kick_in_r");
+  b.step(100);
+  b.mode("drop_ball");  // nobody kicked within drop_ball_time
+  b.step(1);
+  b.mode("free_kick_l");
+  b.step(5);
+  b.mode("play_on");  // taken
+  b.step(3);
+  const MatchAnalysis m = b.analyse_it("timeout");
+  EXPECT_EQ(m.right.set_play_timeouts, 1);
+  EXPECT_EQ(m.left.set_play_timeouts, 0);
+}
+
 TEST(MatchAnalysis, TacklesWonAndLost) {
   LogBuilder b;
   b.step(2);

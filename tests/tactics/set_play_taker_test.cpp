@@ -82,6 +82,26 @@ TEST(GoalieDecision, CatchesABallInReachInsideTheArea) {
   EXPECT_FALSE(has(decision.decide(wm), rcss::CommandKind::kCatch));
 }
 
+// Our kick-in, whose kick the goalie never saw, then the ball in his reach: a catch would be a
+// back pass (as in a measured match), so he does not catch. After their kick-in he does.
+TEST(GoalieDecision, NoCatchAfterOurRestartKickUnseen) {
+  for (const char* restart : {"kick_in_l", "kick_in_r"}) {
+    const geom::Vec2 me(-48.0, 2.0);
+    world::WorldModel wm("Parallax");
+    wm.game().set_goalie(true);
+    wm.on_message(parse(std::string("(init l 1 ") + restart + ")"));
+    TeamDecision decision(FormationSet::builtin());
+    wm.on_message(parse(sb(1)));
+    wm.on_message(parse(make_see(1, me, 0.0, me + geom::Vec2(20.0, 25.0))));
+    decision.decide(wm);
+    wm.on_message(parse("(hear 2 referee play_on)"));
+    wm.on_message(parse(sb(2)));
+    wm.on_message(parse(make_see(2, me, 0.0, me + geom::Vec2(0.8, 0.2))));
+    const auto cmds = decision.decide(wm);
+    EXPECT_EQ(has(cmds, rcss::CommandKind::kCatch), std::string(restart) == "kick_in_r") << restart;
+  }
+}
+
 }  // namespace
 }  // namespace parallax::tactics
 
