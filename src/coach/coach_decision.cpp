@@ -76,10 +76,10 @@ std::vector<rcss::Command> CoachDecision::on_message(const rcss::Message& msg, c
     const auto& type = game.player_type(game.our_type_id(p.unum));
     stamina_.observe(game.server(), see->time, SeenMate{p.unum, geom::Vec2(p.vx, p.vy), p.body}, type);
   }
-  // A half's kick-off (from before_kick_off; not the kick-off after a goal) restores everyone
+  // A half's kick-off (not the kick-off after a goal) restores everyone
   // while in normal time (rcssserver stadium.cpp kickOff).
-  if (mode.kind == PlayModeKind::kKickOff && last_mode_ == PlayModeKind::kBeforeKickOff &&
-      see->time < game.server().half_time_cycles() * 2)
+  if (mode.kind == PlayModeKind::kKickOff && last_mode_ != PlayModeKind::kKickOff &&
+      half_kick_off(see->time, game.server().half_time_cycles()))
     for (int u = 1; u <= 11; ++u) stamina_.recover_all(game.server(), game.player_type(game.our_type_id(u)), u);
   last_mode_ = mode.kind;
   if (!kicked_off_ && see->time > 0) {
@@ -114,9 +114,8 @@ std::vector<rcss::Command> CoachDecision::on_message(const rcss::Message& msg, c
   for (int u = 1; u <= 11; ++u) {
     if (u == formations_.goalie_unum() || substituted_[static_cast<std::size_t>(u)]) continue;
     const auto& s = stamina_.estimate(u);
-    const bool out_of_capacity = s.capacity < kCapacityPerCycleLeft * left;
-    if (!out_of_capacity && s.recovery >= kTiredRecovery) continue;
-    const double how = s.capacity / std::max(1, left) + 100.0 * s.recovery;
+    if (s.capacity >= kCapacityPerCycleLeft * left) continue;
+    const double how = s.capacity / std::max(1, left);
     if (how < worst) worst = how, tired = u;
   }
   if (tired == 0) return {};

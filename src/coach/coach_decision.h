@@ -15,14 +15,13 @@
 
 namespace parallax::coach {
 
-// A field player is substituted when his capacity left is below this many stamina per cycle
-// left in the match (he could no longer recover what a steady run costs), or his recovery has
-// fallen below kTiredRecovery.
+// A field player is substituted when his estimated capacity left is below this many stamina
+// per cycle left in the match (he could no longer recover what a steady run costs). The
+// estimated recovery is not used: on recorded matches it was the least reliable figure.
 constexpr double kCapacityPerCycleLeft = 15.0;
 // A substitute must be at least this fast (real_speed_max, m a cycle): the types left after the
-// kick-off are the slow ones, and a fresh slow player did not beat a tired fast one.
-constexpr double kMinSubstituteSpeed = 0.92;
-constexpr double kTiredRecovery = 0.8;
+// kick-off are the slow ones (the slowest near 0.75).
+constexpr double kMinSubstituteSpeed = 0.85;
 // Not in the last cycles of the match, when a fresh player would not play long enough to matter.
 constexpr int kNoSubsInLastCycles = 100;
 

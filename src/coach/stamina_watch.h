@@ -20,6 +20,12 @@ struct SeenMate {
   double body = 0.0;                    // global degrees
 };
 
+// True for a kick-off that starts a half of normal time (the server restores everyone then, not
+// at the kick-offs after goals): at time 0 or within 2 cycles after a half's length.
+inline bool half_kick_off(int time, int half_cycles) {
+  return half_cycles > 0 && time < 2 * half_cycles && time % half_cycles <= 2 && time / half_cycles <= 1;
+}
+
 class StaminaWatch {
  public:
   // One cycle's sight of our players at game time `time`; repeated times are ignored, skipped
@@ -44,9 +50,10 @@ class StaminaWatch {
 };
 
 // The dash power that explains a change of velocity `accel` (before the decay) for a body
-// facing `body` degrees: along the nearest dash direction the server allows; 0 for a change
-// within what the movement noise makes.
+// facing `body` degrees, moving at `speed_before` (the last step's speed): the change's part
+// along the nearest dash direction the server allows; 0 for a change within what the movement
+// noise makes.
 double inferred_dash_power(const rcss::ServerParams& sp, const rcss::PlayerType& type, double effort,
-                           const geom::Vec2& accel, double body);
+                           const geom::Vec2& accel, double body, double speed_before);
 
 }  // namespace parallax::coach

@@ -78,6 +78,11 @@ double sustainable_dash_power(const SkillContext& ctx, double wanted, bool urgen
   // Below recover_dec_thr recovery drops for good: only go there when it matters now.
   const double floor = sp.recover_dec_thr * sp.stamina_max + sp.max_dash_power;
   if (!urgent && s.stamina - power < floor) power = std::clamp(s.stamina - floor + inc, 0.0, power);
+  // Urgent dashes too stop short of the threshold itself: in measured matches the defenders'
+  // urgent runs had left their recovery at 0.5 by the half's end (it falls by recover_dec each
+  // cycle spent below, for the rest of the half).
+  const double threshold = sp.recover_dec_thr * sp.stamina_max + 1.0;
+  if (urgent && s.stamina - power < threshold) power = std::clamp(s.stamina - threshold, 0.0, power);
   // Capacity: what is left to recover this half (plus the stamina above the floor), spread over
   // the cycles left. A field player dashes in about half of the cycles, hence the factor 2.
   if (sp.stamina_capacity >= 0.0 && ctx.cycles_left_in_half > 0) {

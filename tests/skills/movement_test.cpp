@@ -150,7 +150,18 @@ TEST(Stamina, PowerKeepsTheRecoveryThreshold) {
   sim.self.stamina = 2500;
   const double p = sustainable_dash_power(sim.ctx(), 100);
   EXPECT_LT(p, 100.0);
-  EXPECT_DOUBLE_EQ(sustainable_dash_power(sim.ctx(), 100, true), 100.0);
+  EXPECT_DOUBLE_EQ(sustainable_dash_power(sim.ctx(), 100, true), 2500.0 - 2401.0);  // urgent: all that is above the threshold
+  // An urgent dash uses what is left above the threshold, but does not cross it.
+  {
+    Sim urgent;
+    urgent.self.stamina = 2450;
+    EXPECT_LT(sustainable_dash_power(urgent.ctx(), 100, true), 100.0);
+    for (int i = 0; i < 300; ++i) {
+      urgent.step(rcss::cmd::dash(sustainable_dash_power(urgent.ctx(), 100, true)));
+      ASSERT_GT(urgent.self.stamina, urgent.sp.recover_dec_thr * urgent.sp.stamina_max);
+    }
+    EXPECT_DOUBLE_EQ(urgent.self.recovery, 1.0);
+  }
   // Dashing at that power every cycle never drops below the threshold.
   for (int i = 0; i < 300; ++i) {
     const double pw = sustainable_dash_power(sim.ctx(), 100);
