@@ -114,3 +114,27 @@ TEST(KillScript, StopsOnlyTheProcessesOfItsPort) {
 
 }  // namespace
 }  // namespace parallax
+
+namespace parallax {
+namespace {
+
+// A bad formation file stops the player and the coach before they connect, naming the file.
+TEST(FormationFiles, ABadFileStopsThePlayerAndTheCoachNamingIt) {
+  if (!std::filesystem::exists(kBin + "/parallax_player")) GTEST_SKIP() << "player not built";
+  const auto dir = std::filesystem::temp_directory_path() / "parallax_bad_formations";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  for (const auto& e : std::filesystem::directory_iterator(kSource + "/formations"))
+    std::filesystem::copy_file(e.path(), dir / e.path().filename());
+  std::ofstream(dir / "setplay-our.conf") << "{ \"method\" : \"DelaunayTriangulation\", \"role\" : [] }";
+  for (const char* prog : {"parallax_player", "parallax_coach"}) {
+    const auto r = sh(kBin + "/" + prog + " --port 1 --server-timeout 1 --formation " + dir.string());
+    EXPECT_EQ(r.code, 2) << prog << ": " << r.out;
+    EXPECT_NE(r.out.find("setplay-our.conf"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("no role for player 1"), std::string::npos) << r.out;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace parallax
