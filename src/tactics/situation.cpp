@@ -193,14 +193,18 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
   }
   s.defence_line_x = defence_line(ball, runner, formation_line);
 
-  // Offside line for our attackers: their second-last player, the ball, the half-way line.
   std::vector<double> xs;
   for (const auto& o : wm.opponents())
     if (o.age < 20) xs.push_back(o.pos.x());
-  std::sort(xs.rbegin(), xs.rend());
-  const double second_last = xs.size() >= 2 ? xs[1] : 0.0;
-  s.offside_line_x = std::max({ball.x(), second_last, 0.0});
+  s.offside_line_x = offside_line(ball.x(), std::move(xs));
   return s;
+}
+
+double offside_line(double ball_x, std::vector<double> opponent_xs) {
+  std::sort(opponent_xs.rbegin(), opponent_xs.rend());
+  // With fewer than two known, the second-last is unknown: the half-way line is the safe guess.
+  const double second_last = opponent_xs.size() >= 2 ? opponent_xs[1] : 0.0;
+  return std::max({ball_x, second_last, 0.0});
 }
 
 }  // namespace parallax::tactics

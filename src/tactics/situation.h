@@ -45,6 +45,10 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
 // front, never deeper than the goal area's front and never ahead of their formation line.
 double defence_line(const Vec2& ball, double deepest_attacker_x, double formation_line_x);
 
+// The offside line for our attackers (rcssserver OffsideRef): the furthest of the ball, their
+// second-last player (of those known, x in our frame) and the half-way line.
+double offside_line(double ball_x, std::vector<double> opponent_xs);
+
 struct PressPlan {
   int presser = 0, cover = 0;
   Vec2 press_point = Vec2::Zero(), cover_point = Vec2::Zero();

@@ -58,3 +58,20 @@ TEST(Passer, TheKickerIsTheOneTheBallLeaves) {
 
 }  // namespace
 }  // namespace parallax::tactics
+
+namespace parallax::tactics {
+namespace {
+
+TEST(OffsideLine, SecondLastOpponentBallOrHalfWayLine) {
+  // Their goalie at 50, defenders at 30 and 38: the second-last is at 38.
+  EXPECT_DOUBLE_EQ(offside_line(10.0, {30.0, 50.0, 38.0, 5.0}), 38.0);
+  // The ball beyond him: the ball.
+  EXPECT_DOUBLE_EQ(offside_line(44.0, {30.0, 50.0, 38.0}), 44.0);
+  // Everyone in our half: never behind the half-way line.
+  EXPECT_DOUBLE_EQ(offside_line(-20.0, {-10.0, -30.0, -5.0}), 0.0);
+  // Only one known: the half-way line.
+  EXPECT_DOUBLE_EQ(offside_line(-20.0, {50.0}), 0.0);
+}
+
+}  // namespace
+}  // namespace parallax::tactics
