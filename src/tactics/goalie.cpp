@@ -68,8 +68,10 @@ Kicker ball_toucher(const world::WorldModel& wm) {
   // Ourselves we know from our own commands (the caller records our kicks), not from being near.
   Kicker who = Kicker::kNone;
   double best = reach;
+  // Teammates seen up to 2 cycles ago (a back pass from a teammate he had not looked at for a
+  // cycle was caught in a measured match).
   for (const auto& t : wm.teammates())
-    if (t.age <= 1 && geom::dist(t.pos, ball) < best) {
+    if (t.age <= 2 && geom::dist(t.pos, ball) < best) {
       best = geom::dist(t.pos, ball);
       who = Kicker::kTeammate;
     }

@@ -444,6 +444,10 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
   } else if (const Kicker k = ball_toucher(wm); k != Kicker::kNone && k != goalie_mem_.last_kicker) {
     goalie_mem_.kicker_before_last = goalie_mem_.last_kicker;
     goalie_mem_.last_kicker = k;
+  } else if (wm.heard_pass_receiver(0) && goalie_mem_.last_kicker != Kicker::kTeammate) {
+    // A teammate says he has just passed: his kick, whether we saw it or not.
+    goalie_mem_.kicker_before_last = goalie_mem_.last_kicker;
+    goalie_mem_.last_kicker = Kicker::kTeammate;
   }
   std::vector<rcss::Command> out;
   const auto body = body_command(wm);

@@ -102,6 +102,22 @@ TEST(GoalieDecision, NoCatchAfterOurRestartKickUnseen) {
   }
 }
 
+// A teammate's pass the goalie only heard of (he did not see the kick): no catch.
+TEST(GoalieDecision, NoCatchOfAHeardTeammatePass) {
+  const geom::Vec2 me(-48.0, 2.0);
+  world::WorldModel wm("Parallax");
+  wm.game().set_goalie(true);
+  wm.on_message(parse("(init l 1 play_on)"));
+  TeamDecision decision(FormationSet::builtin());
+  wm.on_message(parse(sb(1)));
+  wm.on_message(parse(make_see(1, me, 0.0, me + geom::Vec2(15.0, 5.0))));
+  decision.decide(wm);
+  wm.on_message(parse(sb(2)));
+  wm.hear_pass(1);
+  wm.on_message(parse(make_see(2, me, 0.0, me + geom::Vec2(0.8, 0.2))));
+  EXPECT_FALSE(has(decision.decide(wm), rcss::CommandKind::kCatch));
+}
+
 }  // namespace
 }  // namespace parallax::tactics
 
