@@ -117,6 +117,9 @@ std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, Goali
   const long waited = now - mode_start_cycle;
   const bool caught = g.play_mode().kind == PlayModeKind::kFreeKick ||
                       g.play_mode().kind == PlayModeKind::kGoalieCatchBall;
+  // Until that move, no turn: the held ball turns with his body, and a catch on the area's
+  // edge turned the ball out of the area (a catch fault in a measured match).
+  if (caught && waited < 2 && mem.last_move < mode_start_cycle) return cmd::turn(0.0);
   // After a catch: one move to the side of the area with more room (the ball moves with him).
   if (caught && waited >= 2 && mem.last_move < mode_start_cycle) {
     double room_pos = 0.0, room_neg = 0.0;

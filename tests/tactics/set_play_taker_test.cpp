@@ -102,6 +102,34 @@ TEST(GoalieDecision, NoCatchAfterOurRestartKickUnseen) {
   }
 }
 
+// Just after a catch on the area's edge the goalie does not turn (the held ball would turn
+// with him, out of the area: a catch fault); then he moves inside.
+TEST(GoalieDecision, HoldsStillAfterACatchThenMovesInside) {
+  const geom::Vec2 me(-36.3, 5.6);
+  world::WorldModel wm("Parallax");
+  wm.game().set_goalie(true);
+  wm.on_message(parse("(init l 1 play_on)"));
+  TeamDecision decision(FormationSet::builtin());
+  wm.on_message(parse(sb(1)));
+  wm.on_message(parse(make_see(1, me, 0.0, me + geom::Vec2(-0.3, 0.3))));
+  decision.decide(wm);
+  wm.on_message(parse("(hear 2 referee goalie_catch_ball_l)"));
+  wm.on_message(parse("(hear 2 referee free_kick_l)"));
+  std::vector<std::string> bodies;
+  for (int t = 2; t <= 5; ++t) {
+    wm.on_message(parse(sb(t)));
+    wm.on_message(parse(make_see(t, me, 0.0, me + geom::Vec2(-0.3, 0.3))));
+    const auto cmds = decision.decide(wm);
+    ASSERT_FALSE(cmds.empty());
+    bodies.push_back(cmds.front().text);
+    wm.on_commands_sent(cmds);
+  }
+  EXPECT_EQ(bodies[0].rfind("(turn 0", 0), 0u) << bodies[0];
+  bool moved = false;
+  for (const auto& b : bodies) moved = moved || b.rfind("(move", 0) == 0;
+  EXPECT_TRUE(moved) << bodies[1] << " " << bodies[2];
+}
+
 // A teammate's pass the goalie only heard of (he did not see the kick): no catch.
 TEST(GoalieDecision, NoCatchOfAHeardTeammatePass) {
   const geom::Vec2 me(-48.0, 2.0);
