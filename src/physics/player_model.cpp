@@ -71,7 +71,14 @@ DashEffect dash_effect(const ServerParams& sp, const PlayerType& type, const Pla
 
 Vec2 dash_accel(const ServerParams& sp, const PlayerType& type, const PlayerState& s, double power,
                 double dir) {
-  return dash_effect(sp, type, s, power, dir).accel;
+  // dash_effect with both legs alike, without the second leg and the rotation it does not
+  // need: the planners call this in their inner loops (a live player's profile had a third of
+  // its time in dash simulation). The same numbers, bit for bit (physics test).
+  const LegDash leg{clamp_dash_power(sp, power), clamp_dash_dir(sp, dir)};
+  const double per_leg = leg.power < 0.0 ? -leg.power : leg.power * 0.5;
+  if (2.0 * per_leg < 1e-5) return Vec2::Zero();
+  const double total = std::min(2.0 * per_leg, s.stamina + type.extra_stamina);
+  return leg_accel(sp, type, s, leg, total * per_leg / (2.0 * per_leg));
 }
 
 double dash_power_for_accel(const ServerParams& sp, const PlayerType& type, const PlayerState& s,

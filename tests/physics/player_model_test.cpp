@@ -1,6 +1,8 @@
 // The player step functions against numbers the server documents or that were seen live.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "physics/player_model.h"
 
 namespace parallax::physics {
@@ -72,6 +74,32 @@ TEST(PlayerModel, SpeedCapApplies) {
   fast.player_speed_max = 0.5;
   const Vec2 v = velocity_before_noise(sp, fast, Vec2(0.45, 0), Vec2(0.6, 0));
   EXPECT_NEAR(v.norm(), 0.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace parallax::physics
+
+namespace parallax::physics {
+namespace {
+
+// The planners' shortcut gives exactly the acceleration of the full two-leg model.
+TEST(PlayerModel, DashAccelShortcutEqualsTheTwoLegModel) {
+  const rcss::ServerParams sp;
+  rcss::PlayerType type = rcss::default_player_type(sp);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 5000; ++i) {
+    PlayerState s;
+    s.body = -180.0 + 360.0 * u(rng);
+    s.effort = 0.6 + 0.4 * u(rng);
+    s.stamina = i % 5 == 0 ? 30.0 * u(rng) : 8000.0 * u(rng);
+    s.vel = Vec2(u(rng) - 0.5, u(rng) - 0.5);
+    type.dash_power_rate = 0.005 + 0.001 * u(rng);
+    const double power = -120.0 + 240.0 * u(rng), dir = -200.0 + 400.0 * u(rng);
+    const Vec2 a = dash_accel(sp, type, s, power, dir), b = dash_effect(sp, type, s, power, dir).accel;
+    ASSERT_EQ(a.x(), b.x()) << power << " " << dir;
+    ASSERT_EQ(a.y(), b.y()) << power << " " << dir;
+  }
 }
 
 }  // namespace
