@@ -68,10 +68,11 @@ Kicker ball_toucher(const world::WorldModel& wm) {
   // Ourselves we know from our own commands (the caller records our kicks), not from being near.
   Kicker who = Kicker::kNone;
   double best = reach;
-  // Teammates seen up to 2 cycles ago (a back pass from a teammate he had not looked at for a
-  // cycle was caught in a measured match).
+  // Teammates known up to 5 cycles ago (back passes from teammates he had not looked at for a
+  // few cycles were caught in measured matches): better a catch missed than a back pass, which
+  // gives them an indirect free kick in our area.
   for (const auto& t : wm.teammates())
-    if (t.age <= 2 && geom::dist(t.pos, ball) < best) {
+    if (t.age <= 5 && geom::dist(t.pos, ball) < best) {
       best = geom::dist(t.pos, ball);
       who = Kicker::kTeammate;
     }
