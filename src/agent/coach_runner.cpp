@@ -11,17 +11,13 @@
 namespace parallax::agent {
 
 int run_coach(const CoachOptions& opts) {
-  tactics::FormationSet formations = tactics::FormationSet::builtin();
-  if (!opts.formation_dir.empty()) {
-    std::string error;
-    auto f = tactics::FormationSet::load_dir(opts.formation_dir, error);
-    if (!f) {
-      std::cerr << "error: formation " << error << "\n";
-      return 2;
-    }
-    formations = std::move(*f);
+  std::string error;
+  auto formations = tactics::FormationSet::load_or_builtin(opts.formation_dir, error);
+  if (!formations) {
+    std::cerr << "error: formation " << error << "\n";
+    return 2;
   }
-  coach::CoachDecision decision(std::move(formations));
+  coach::CoachDecision decision(std::move(*formations));
   ServerSession session(opts.session, rcss::cmd::init_coach(opts.team, opts.version).text);
   MessageRecorder recorder(opts.record_dir, opts.team);
   world::GameState game(opts.team);

@@ -144,17 +144,13 @@ class PlayerRunner {
 }  // namespace
 
 int run_player(const PlayerOptions& opts) {
-  tactics::FormationSet formation = tactics::FormationSet::builtin();
-  if (!opts.formation_dir.empty()) {
-    std::string error;
-    auto f = tactics::FormationSet::load_dir(opts.formation_dir, error);
-    if (!f) {
-      std::cerr << "error: formation " << error << "\n";
-      return 2;
-    }
-    formation = std::move(*f);
+  std::string error;
+  auto formations = tactics::FormationSet::load_or_builtin(opts.formation_dir, error);
+  if (!formations) {
+    std::cerr << "error: formation " << error << "\n";
+    return 2;
   }
-  PlayerRunner runner(opts, std::move(formation));
+  PlayerRunner runner(opts, std::move(*formations));
   return runner.run();
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <type_traits>
 #include <vector>
 
 #include "geom/vec2.h"
@@ -29,6 +30,15 @@ class Delaunay {
   struct Weights {
     std::array<int, 3> index{-1, -1, -1};
     std::array<double, 3> weight{0.0, 0.0, 0.0};
+    // The weighted sum of value_of(i) over the located point indices (index 0 is set whenever
+    // the triangulation has a point).
+    template <class F>
+    auto blend(F value_of) const {
+      std::decay_t<decltype(value_of(index[0]))> sum = weight[0] * value_of(index[0]);
+      for (std::size_t k = 1; k < 3; ++k)
+        if (index[k] >= 0) sum += weight[k] * value_of(index[k]);
+      return sum;
+    }
   };
   Weights locate(const Vec2& p) const;
 

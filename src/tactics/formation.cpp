@@ -49,12 +49,7 @@ Vec2 Formation::position(int unum, const Vec2& ball) const {
   const std::size_t i = index(unum);
   Vec2 p = data_.samples.front().players[i];
   if (data_.method == FormationMethod::kDelaunay) {
-    const auto w = tri_.locate(ball);
-    p = Vec2::Zero();
-    for (int k = 0; k < 3; ++k)
-      if (w.index[static_cast<std::size_t>(k)] >= 0)
-        p += w.weight[static_cast<std::size_t>(k)] *
-             data_.samples[static_cast<std::size_t>(w.index[static_cast<std::size_t>(k)])].players[i];
+    p = tri_.locate(ball).blend([&](int j) { return data_.samples[static_cast<std::size_t>(j)].players[i]; });
   }
   return Vec2(std::clamp(p.x(), -kMaxX, kMaxX), std::clamp(p.y(), -kMaxY, kMaxY));
 }
@@ -160,6 +155,11 @@ std::optional<FormationSet> FormationSet::load_dir(const std::string& dir, std::
   auto set = assemble(std::move(shapes), error);
   if (!set) error = dir + "/" + error;
   return set;
+}
+
+std::optional<FormationSet> FormationSet::load_or_builtin(const std::string& dir, std::string& error) {
+  if (dir.empty()) return builtin();
+  return load_dir(dir, error);
 }
 
 int FormationSet::goalie_unum() const {

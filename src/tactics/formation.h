@@ -67,6 +67,9 @@ class FormationSet {
   // wrong. The roles (and the goalie's number) are the normal formation's and must agree with
   // every other Delaunay file's.
   static std::optional<FormationSet> load_dir(const std::string& dir, std::string& error);
+  // load_dir, or the built-in formations when `dir` is empty (the player's and the coach's
+  // --formation option).
+  static std::optional<FormationSet> load_or_builtin(const std::string& dir, std::string& error);
 
   const Formation& get(Shape s) const { return shapes_[static_cast<std::size_t>(s)]; }
   // The player's role, from the normal formation.

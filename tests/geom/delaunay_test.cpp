@@ -58,26 +58,21 @@ TEST(Delaunay, RegularGridWithCocircularPointsIsCoveredOnce) {
   EXPECT_EQ(d.triangles().size(), 2u * 10u * 6u);
 }
 
+// The point the weights stand for.
+Vec2 point_at(const Delaunay& d, const Delaunay::Weights& w) {
+  return w.blend([&](int j) { return d.points()[static_cast<std::size_t>(j)]; });
+}
+
 TEST(Delaunay, WeightsReproduceLinearFunctionsAndClampOutsideTheHull) {
   const Delaunay d({{0, 0}, {10, 0}, {10, 10}, {0, 10}, {4, 6}});
   const auto f = [](const Vec2& p) { return 3.0 * p.x() - 2.0 * p.y() + 1.0; };
   for (const Vec2& q : {Vec2(1, 1), Vec2(9, 2), Vec2(5, 5), Vec2(4, 6), Vec2(0, 7)}) {
     const auto w = d.locate(q);
-    double v = 0.0, sum = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      if (w.index[static_cast<std::size_t>(k)] < 0) continue;
-      v += w.weight[static_cast<std::size_t>(k)] * f(d.points()[static_cast<std::size_t>(w.index[static_cast<std::size_t>(k)])]);
-      sum += w.weight[static_cast<std::size_t>(k)];
-    }
-    EXPECT_NEAR(sum, 1.0, 1e-9);
-    EXPECT_NEAR(v, f(q), 1e-9) << q.transpose();
+    EXPECT_NEAR(w.blend([](int) { return 1.0; }), 1.0, 1e-9);
+    EXPECT_NEAR(w.blend([&](int j) { return f(d.points()[static_cast<std::size_t>(j)]); }), f(q), 1e-9) << q.transpose();
   }
   // Outside: the nearest boundary point, (10, 3) for (14, 3).
-  const auto w = d.locate({14, 3});
-  Vec2 at = Vec2::Zero();
-  for (int k = 0; k < 3; ++k)
-    if (w.index[static_cast<std::size_t>(k)] >= 0)
-      at += w.weight[static_cast<std::size_t>(k)] * d.points()[static_cast<std::size_t>(w.index[static_cast<std::size_t>(k)])];
+  const Vec2 at = point_at(d, d.locate({14, 3}));
   EXPECT_NEAR((at - Vec2(10, 3)).norm(), 0.0, 1e-9);
 }
 
@@ -86,11 +81,7 @@ TEST(Delaunay, FewOrCollinearPointsInterpolateAlongTheLine) {
   EXPECT_EQ(one.locate({5, 5}).index[0], 0);
   const Delaunay line({{0, 0}, {10, 0}, {5, 0}});
   EXPECT_TRUE(line.triangles().empty());
-  const auto w = line.locate({7, 3});
-  Vec2 at = Vec2::Zero();
-  for (int k = 0; k < 3; ++k)
-    if (w.index[static_cast<std::size_t>(k)] >= 0)
-      at += w.weight[static_cast<std::size_t>(k)] * line.points()[static_cast<std::size_t>(w.index[static_cast<std::size_t>(k)])];
+  const Vec2 at = point_at(line, line.locate({7, 3}));
   EXPECT_NEAR((at - Vec2(7, 0)).norm(), 0.0, 1e-9);
 }
 
