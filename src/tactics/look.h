@@ -1,26 +1,23 @@
-// Where to turn the head while the ball is at our feet (or about to be): the ball within the
-// server's visible_distance is seen whatever the head does, so the view cone is free to refresh
-// the players the on-ball search plans against. The head goes where the stalest players are,
-// counting those ahead (where passes go) more.
+// What the view policy (view_policy.h) is given each cycle: every object the world model knows,
+// its error now and how fast that grows, weighted by how much this cycle's decisions need it.
+// The ball counts most, more near us and when a player can kick it; opponents near the ball,
+// near our goal while we defend, and the one we mark; teammates ahead when we have the ball.
 #pragma once
 
 #include <vector>
 
-#include "geom/vec2.h"
+#include "tactics/view_policy.h"
+#include "world/world_model.h"
 
 namespace parallax::tactics {
 
-using geom::Vec2;
-
-struct Seen {
-  Vec2 pos = Vec2::Zero();
-  int age = 0;  // cycles since seen
+struct LookNeeds {
+  int mark_opponent = -1;  // index into wm.opponents() of the opponent we mark (-1: none)
+  bool we_attack = false;  // we have the ball or win it first
+  bool goalie_guard = false;  // the goalie with the ball near our goal: the ball above all
 };
 
-// The neck angle (relative to `body_next`, within [-max_neck, max_neck]) whose view cone of
-// half width `half_view` covers the most staleness: the sum over players within 40 m of
-// min(age, 20), weighted up to 1.5 for those towards their goal.
-double scan_neck_angle(const Vec2& self, double body_next, const std::vector<Seen>& players,
-                       double half_view, double max_neck = 90.0);
+// The weights (see look.cpp for the numbers and why).
+std::vector<ViewTarget> view_targets(const world::WorldModel& wm, const LookNeeds& needs);
 
 }  // namespace parallax::tactics

@@ -363,61 +363,71 @@ std::optional<rcss::Command> TeamDecision::body_command(const world::WorldModel&
   return position(wm, shape().position(g.unum(), wm.ball().pos));
 }
 
-rcss::ViewWidth view_width_for(const world::WorldModel& wm) {
-  // The goalie with the ball near our goal sees every cycle (narrow, 60 degrees, on the ball
-  // his neck follows): a shot's velocity is measured the cycle after the kick, not two later.
-  const auto& g = wm.game();
-  const bool near = wm.ball().known() && wm.ball().info_age() <= 3 &&
-                    geom::dist(wm.ball().pos, Vec2(-52.5, 0.0)) < kGoalieNarrowDistance;
-  if (g.goalie() && g.play_mode().kind == PlayModeKind::kPlayOn && near) return rcss::ViewWidth::kNarrow;
-  return rcss::ViewWidth::kNormal;
-}
-
-std::optional<rcss::Command> TeamDecision::neck_command(const world::WorldModel& wm,
-                                                        const std::optional<rcss::Command>& body) {
+std::vector<rcss::Command> TeamDecision::look_commands(const world::WorldModel& wm,
+                                                       const std::optional<rcss::Command>& body) {
   const auto& self = wm.self();
-  const auto& type = wm.game().self_type();
+  const auto& g = wm.game();
+  const auto& type = g.self_type();
+  const auto& sp = g.server();
   // Where the body will face after this cycle's turn.
   double body_next = self.body;
   if (body && body->kind == rcss::CommandKind::kTurn) {
     const double moment = std::atof(body->text.c_str() + 6);
     body_next += moment / (1.0 + type.inertia_moment * self.vel.norm());
   }
-  double want;
-  const auto& sp = wm.game().server();
-  const bool ball_at_feet = wm.ball().known() && wm.ball().age <= 1 &&
-                            geom::dist(wm.ball().pos, self.pos) < sp.visible_distance - 0.5;
-  if (ball_at_feet && wm.game().play_mode().kind == PlayModeKind::kPlayOn) {
-    // The ball is seen anyway this close: look where the players we know least about are.
-    std::vector<Seen> players;
-    for (const auto* list : {&wm.teammates(), &wm.opponents()})
-      for (const auto& p : *list) players.push_back({p.pos, p.age});
-    want = scan_neck_angle(self.pos, body_next, players, kViewHalfSafe);
-  } else if (wm.ball().known() && wm.ball().info_age() <= 12) {
-    // Seen lately: look where it is, or where it is estimated to be. An estimate the cone should
-    // have confirmed is moved out of the cone by the world model, so repeated looks search.
-    want = geom::angle_diff_deg(geom::dir_deg(wm.ball().pos - self.pos), body_next);
-    // A marker whose opponent has not been seen for a while looks at him while the ball is
-    // fresh: the marking is decided on that estimate.
-    const Assignment* mark = my_mark(situation_, wm.game().unum());
-    if (mark && wm.ball().age == 0 && mark->opponent_index >= 0 &&
-        mark->opponent_index < static_cast<int>(wm.opponents().size())) {
-      const auto& o = wm.opponents()[static_cast<std::size_t>(mark->opponent_index)];
-      const double rel = geom::angle_diff_deg(geom::dir_deg(o.pos - self.pos), body_next);
-      if (o.age > 3 && std::fabs(rel) <= 90.0) want = rel;
+  std::vector<rcss::Command> out;
+  double want = self.neck;
+  rcss::ViewWidth width = wm.view_width();
+  std::optional<FocusChoice> focus;
+  if (!(wm.ball().known() && wm.ball().info_age() <= 12)) {
+    // The ball is lost: a wide view sweeping from one side to the other, a view per step.
+    width = rcss::ViewWidth::kWide;
+    want = self.neck + neck_scan_ * 90.0;
+    if (want > sp.maxneckang || want < sp.minneckang) {
+      neck_scan_ = -neck_scan_;
+      want = self.neck + neck_scan_ * 90.0;
     }
   } else {
-    // Scan: sweep the head from one side to the other, a view width per step.
-    want = self.neck + neck_scan_ * 60.0;
-    if (want > 90.0 || want < -90.0) {
-      neck_scan_ = -neck_scan_;
-      want = self.neck + neck_scan_ * 60.0;
-    }
+    LookNeeds needs;
+    if (const Assignment* mark = my_mark(situation_, g.unum()))
+      if (mark->opponent_index >= 0 && mark->opponent_index < static_cast<int>(wm.opponents().size()))
+        needs.mark_opponent = mark->opponent_index;
+    needs.we_attack = wm.ball_kickable() ||
+                      (situation_.our_cycles >= 0 && (situation_.their_cycles < 0 || situation_.our_cycles <= situation_.their_cycles));
+    // The goalie with the ball near our goal sees every cycle: a shot's velocity is measured
+    // the cycle after the kick, not two later.
+    needs.goalie_guard = g.goalie() && g.play_mode().kind == PlayModeKind::kPlayOn &&
+                         wm.ball().info_age() <= 3 && geom::dist(wm.ball().pos, kOurGoal) < kGoalieNarrowDistance;
+    const std::vector<ViewTarget> targets = view_targets(wm, needs);
+    ViewSetup setup;
+    setup.self = self.pos;
+    setup.self_vel = self.vel;
+    setup.body_next = body_next;
+    setup.neck_min = sp.minneckang;
+    setup.neck_max = sp.maxneckang;
+    setup.visible_angle = sp.visible_angle;
+    setup.visible_distance = sp.visible_distance;
+    setup.cycles_since_see = wm.last_see_cycle() < 0 ? 0 : static_cast<int>(g.cycles_sensed() - wm.last_see_cycle());
+    setup.current = wm.view_width();
+    setup.ball_decay = sp.ball_decay;
+    if (needs.goalie_guard) setup.normal_ok = setup.wide_ok = false;
+    const ViewPlan plan = plan_view(setup, targets);
+    want = plan.neck;
+    width = plan.width;
+    if (plan.next_see_in == 1)
+      focus = choose_focus(self.pos + self.vel, body_next + want, view_half_angle(width, sp.visible_angle), targets,
+                           sp.visible_distance, sp.max_focus_dist);
   }
-  want = std::clamp(want, -90.0, 90.0);
-  const double moment = want - self.neck;
-  if (std::fabs(moment) < 0.5) return std::nullopt;
-  return cmd::turn_neck(moment);
+  if (width != wm.view_width()) out.push_back(cmd::change_view(width));
+  want = std::clamp(want, sp.minneckang, sp.maxneckang);
+  if (std::fabs(want - self.neck) >= 0.5) out.push_back(cmd::turn_neck(want - self.neck));
+  if (focus) {
+    // The focus direction is relative to the neck, so it turns with the head; the server clamps
+    // it to the cone of the width in force when it reads the command (sent after change_view).
+    const double ddist = focus->dist - self.focus_dist, ddir = focus->dir - self.focus_dir;
+    if (std::fabs(ddist) > 0.3 || std::fabs(ddir) > 1.0) out.push_back(cmd::change_focus(ddist, ddir));
+  }
+  return out;
 }
 
 std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
@@ -469,9 +479,7 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
     if (!same_restart || k == Kicker::kTeammate || k == Kicker::kOpponent) taker_lock_ = false;
     if (body && body->kind == rcss::CommandKind::kDash) taker_dashed_ = true;
   }
-  if (auto neck = neck_command(wm, body)) out.push_back(*neck);
-  const rcss::ViewWidth view = view_width_for(wm);
-  if (view != wm.view_width()) out.push_back(cmd::change_view(view));
+  for (auto& c : look_commands(wm, body)) out.push_back(std::move(c));
   return out;
 }
 

@@ -22,9 +22,6 @@ using geom::Vec2;
 // it is close to him and moving away from him.
 bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel);
 
-// This cycle's view width (the goalie narrows it with the ball near our goal).
-rcss::ViewWidth view_width_for(const world::WorldModel& wm);
-
 class TeamDecision {
  public:
   explicit TeamDecision(FormationSet formations) : formations_(std::move(formations)) {}
@@ -48,8 +45,9 @@ class TeamDecision {
   std::optional<rcss::Command> on_ball(const world::WorldModel& wm, bool set_play = false);
   std::optional<rcss::Command> position(const world::WorldModel& wm, Vec2 target);
   std::optional<rcss::Command> move_to(const world::WorldModel& wm, const Vec2& target, bool urgent);
-  std::optional<rcss::Command> neck_command(const world::WorldModel& wm,
-                                            const std::optional<rcss::Command>& body);
+  // The view policy's commands for the next see: change_view, turn_neck, change_focus (look.h,
+  // view_policy.h); a wide sweep while the ball is lost.
+  std::vector<rcss::Command> look_commands(const world::WorldModel& wm, const std::optional<rcss::Command>& body);
   // True when we are the teammate expected to reach the ball first.
   bool i_am_fastest(int* my_cycles) const;
   // How many teammates (the goalie aside) reach the ball before us; -1 when we cannot.
