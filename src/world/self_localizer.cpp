@@ -61,12 +61,20 @@ std::optional<double> head_from_line(const rcss::SeenLine& line, const Vec2& pos
   return geom::normalize_deg(head);
 }
 
-ConvexPolygon flag_region(const rcss::SeeMsg& see, bool flip, double head, double dir_half) {
+// The true distances a flag's printed distance allows. With a v18 focus point (`focus`, in the
+// head frame) flags are quantised against it too (rcssserver VisualSenderPlayerV1::
+// calcNoisyDistLandmark: the focus distance is the flag's distance from the focus point).
+static Band flag_band(const rcss::SeenLandmark& lm, const Vec2& focus) {
+  if (focus.squaredNorm() < 1e-12) return invert_distance(lm.rel.dist, 0.01);
+  return invert_distance_focus(lm.rel.dist, 0.01, focus, lm.rel.dir, 0.5);
+}
+
+ConvexPolygon flag_region(const rcss::SeeMsg& see, bool flip, double head, double dir_half, const Vec2& focus) {
   ConvexPolygon region;
   bool first = true;
   for (const auto& lm : see.landmarks) {
     if (!lm.index) continue;
-    const Band b = invert_distance(lm.rel.dist, 0.01);
+    const Band b = flag_band(lm, focus);
     // The observer is at flag - polar(r, head + dir): a sector around the flag, facing back.
     const double back = head + lm.rel.dir + 180.0;
     const ConvexPolygon s = ConvexPolygon::sector(landmark_pos(*lm.index, flip), b.lo, b.hi,
@@ -102,11 +110,11 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
     if (auto p = mean_position(see, flip, h)) h = *head_from_line(*line, *p, flip);
     // Near a line (or outside the pitch) the side is ambiguous and the head may be off by 180
     // or belong to the other line: keep the first candidate the flags agree with.
-    if (flag_region(see, flip, h, 1.0).empty()) {
+    if (flag_region(see, flip, h, 1.0, focus_).empty()) {
       for (const auto& l : see.lines) {
         for (double turn : {0.0, 180.0}) {
           const double c = geom::normalize_deg(*head_from_line(l, rough, flip) + turn);
-          if (!flag_region(see, flip, c, 1.0).empty()) {
+          if (!flag_region(see, flip, c, 1.0, focus_).empty()) {
             h = c;
             goto found;
           }
@@ -131,7 +139,7 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
     SelfFix fix;
     fix.head = head.centre;
     fix.head_half = head.half;
-    fix.region = flag_region(see, flip, head.centre, 0.5 + head.half);
+    fix.region = flag_region(see, flip, head.centre, 0.5 + head.half, focus_);
     if (fix.region.area() > 0) {
       fix.pos = fix.region.centroid();
     } else if (auto p = mean_position(see, flip, head.centre)) {
@@ -158,7 +166,7 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
   const bool use_prior = has_prior_ && prior_sigma < 5.0;
   for (int i = 0; i < n; ++i) {
     const double h = n == 1 ? head.centre : head.centre - head.half + head.half * 2.0 * i / (n - 1);
-    ConvexPolygon r = flag_region(see, flip, h);
+    ConvexPolygon r = flag_region(see, flip, h, 0.5, focus_);
     if (r.area() <= 0) continue;
     const double axis = geom::dir_deg(r.vertices().front() - r.centroid());
     Moments m = truncated_moments(r, mean_, cov_, axis, !use_prior, 8, 8);

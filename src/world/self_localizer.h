@@ -40,6 +40,9 @@ class SelfLocalizer {
   std::optional<SelfFix> update(const rcss::SeeMsg& see, bool flip, const AngleBand& head_prior,
                                 const std::optional<geom::Vec2>& pos_guess);
   void reset(const geom::Vec2& pos, double sigma);
+  // The v18 focus point of the next see, in the head frame (x along the view's centre); zero
+  // (the default) puts it at the observer.
+  void set_focus(const geom::Vec2& head_frame) { focus_ = head_frame; }
 
   const geom::Vec2& mean() const { return mean_; }
   double sigma() const { return std::sqrt(std::max(0.0, 0.5 * cov_.trace())); }
@@ -48,6 +51,7 @@ class SelfLocalizer {
  private:
   Estimator estimator_;
   bool has_prior_ = false;
+  geom::Vec2 focus_{0, 0};
   geom::Vec2 mean_{0, 0};
   Eigen::Matrix2d cov_ = Eigen::Matrix2d::Identity() * 100;
 };
@@ -56,6 +60,8 @@ class SelfLocalizer {
 std::optional<double> head_from_line(const rcss::SeenLine& line, const geom::Vec2& pos, bool flip);
 
 // Observer positions consistent with every flag for head `head` (our frame); empty when none.
-geom::ConvexPolygon flag_region(const rcss::SeeMsg& see, bool flip, double head, double dir_half = 0.5);
+// `focus`: the see's focus point in the head frame (zero: at the observer).
+geom::ConvexPolygon flag_region(const rcss::SeeMsg& see, bool flip, double head, double dir_half = 0.5,
+                                const geom::Vec2& focus = geom::Vec2::Zero());
 
 }  // namespace parallax::world

@@ -307,6 +307,7 @@ void WorldModel::update_self(const rcss::SeeMsg& see) {
   std::optional<Vec2> guess;
   if (self_.localized) guess = self_.pos;
   const double head_before = self_.head();
+  localizer_.set_focus(polar(self_.focus_dist, self_.focus_dir));
   const auto fix = localizer_.update(see, flip(), head_band_, guess);
   if (!fix) return;
   // The dead-reckoned step used the predicted head; redo its direction with the seen one.

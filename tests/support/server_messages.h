@@ -22,14 +22,16 @@ inline rcss::Message parse(const std::string& s) {
   return *r.message;
 }
 
-// A see from (x, y) facing `head` degrees (server frame, left side), printed as the server would
-// (no focus), for the flags and one ball at `ball`.
-inline std::string make_see(int t, const geom::Vec2& me, double head, const geom::Vec2& ball) {
+// A see from (x, y) facing `head` degrees (server frame, left side), printed as the server would,
+// for the flags and one ball at `ball`; `focus` (server frame) is the v18 focus point, none for
+// the default at the observer.
+inline std::string make_see(int t, const geom::Vec2& me, double head, const geom::Vec2& ball,
+                            const geom::Vec2* focus = nullptr) {
   std::string s = "(see " + std::to_string(t);
   auto rel = [&](const geom::Vec2& p, double q, double& d, double& dir) {
     const geom::Vec2 r = p - me;
     const double td = r.norm();
-    d = world::printed_distance(td, td, q);
+    d = world::printed_distance(td, focus ? (p - *focus).norm() : td, q);
     dir = std::rint(geom::normalize_deg(geom::dir_deg(r) - head));
   };
   for (int i = 0; i < rcss::landmark_count(); ++i) {
@@ -66,6 +68,14 @@ inline std::string sb(int t) {
   char buf[1024];
   std::snprintf(buf, sizeof buf, kSb, t);
   return buf;
+}
+
+// The same with the focus point at `dist` and `dir` (degrees, relative to the neck).
+inline std::string sb_focus(int t, double dist, double dir) {
+  std::string s = sb(t);
+  char tail[64];
+  std::snprintf(tail, sizeof tail, "(focus_point %g %g))", dist, dir);
+  return s.substr(0, s.rfind("(focus_point")) + tail;
 }
 
 }  // namespace parallax::test

@@ -128,3 +128,45 @@ TEST(WorldModel, CopiesAreIndependent) {
 
 }  // namespace
 }  // namespace parallax::world
+
+namespace parallax::world {
+namespace {
+
+// With a v18 focus point the server quantises flags against it too (visualsenderplayer.cpp,
+// calcNoisyDistLandmark). The flag region that knows the focus holds the true position at every
+// pose; the one that ignores it misses it at some, and the world model that reads the focus
+// from sense_body localises as well as without a focus.
+TEST(WorldModel, FlagsSeenWithAFocusPointLocaliseWithIt) {
+  const geom::Vec2 focus_head(geom::polar(25.0, 10.0));  // head frame, head = 0
+  int missed_without = 0, poses = 0;
+  for (double x = -40; x <= 30; x += 7.3) {
+    for (double y = -25; y <= 25; y += 8.1) {
+      const geom::Vec2 me(x, y), ball(x + 10, y);
+      const geom::Vec2 focus = me + focus_head;
+      const auto see = std::get<rcss::SeeMsg>(parse(make_see(1, me, 0.0, ball, &focus)));
+      const auto with = flag_region(see, false, 0.0, 0.5, focus_head);
+      ASSERT_FALSE(with.empty()) << x << " " << y;
+      EXPECT_TRUE(with.contains(me)) << x << " " << y;
+      const auto without = flag_region(see, false, 0.0, 0.5);
+      missed_without += without.empty() || !without.contains(me);
+      ++poses;
+    }
+  }
+  EXPECT_GT(missed_without, 0) << poses;
+
+  const geom::Vec2 me(10.3, -5.2), ball(20.0, -3.0);
+  WorldModel wm("Parallax");
+  wm.on_message(parse("(init l 7 play_on)"));
+  const geom::Vec2 focus = me + focus_head;
+  for (int t = 1; t <= 5; ++t) {
+    wm.on_message(parse(test::sb_focus(t, 25.0, 10.0)));
+    wm.on_message(parse(make_see(t, me, 0.0, ball, &focus)));
+  }
+  ASSERT_TRUE(wm.self().localized);
+  EXPECT_NEAR(wm.self().focus_dist, 25.0, 1e-9);
+  EXPECT_LT(geom::dist(wm.self().pos, me), 0.2);
+  EXPECT_LT(geom::dist(wm.ball().pos, ball), 0.6);
+}
+
+}  // namespace
+}  // namespace parallax::world
