@@ -160,6 +160,10 @@ void run_job(Job& job, const Truth& truth, const CommandLog* commands, bool want
   auto score = [&](int t) {
     const auto it = truth.play_on.find(t);
     if (it == truth.play_on.end()) return;
+    // The referee's call that ends play arrives with the last play-on show's time (the ball is
+    // out in the show, already placed for the restart in the player's model): that cycle is
+    // not play-on for the player, and is not scored.
+    if (wm.game().play_mode().kind != rcss::PlayModeKind::kPlayOn) return;
     const RcgShow& show = *it->second;
     const RcgPlayer& me = show.players[self_index];
     if (!me.enabled()) return;

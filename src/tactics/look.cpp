@@ -24,10 +24,13 @@ std::vector<ViewTarget> view_targets(const world::WorldModel& wm, const LookNeed
   const bool ball_known = ball.known() && ball.info_age() <= 12;
   const Vec2 bp = ball_known ? ball.pos : me;
   const Vec2 our_goal(-52.5, 0.0);
+  // Another player at the ball (we ourselves only count when an opponent is there too: our own
+  // kick we know of).
   bool kickable_near = false;
   for (const auto* list : {&wm.teammates(), &wm.opponents()})
     for (const auto& p : *list)
-      if (p.age <= 5 && geom::dist(p.pos, bp) < kKickReach) kickable_near = true;
+      if (p.age <= 5 && !(p.teammate && p.unum == wm.game().unum()) && geom::dist(p.pos, bp) < kKickReach)
+        kickable_near = true;
 
   if (ball_known) {
     ViewTarget t;
@@ -37,6 +40,7 @@ std::vector<ViewTarget> view_targets(const world::WorldModel& wm, const LookNeed
     t.vel = ball.vel;
     t.sigma = ball.pos_sigma + 0.1 * ball.info_age();
     t.growth = kBallGrowth + kBallSpeedGrowth * ball.vel.norm() + (kickable_near ? kBallKickGrowth : 0.0);
+    t.contested = kickable_near;
     // Always the most needed; twice that within 20 m, where we may have to act on it.
     t.weight = 8.0 * (1.0 + gauss(geom::dist(ball.pos, me), 20.0));
     if (needs.goalie_guard) t.weight *= 3.0;

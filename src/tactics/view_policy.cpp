@@ -52,7 +52,7 @@ Horizon sample(const ViewSetup& setup, const std::vector<ViewTarget>& targets) {
       Sample& x = h.s[static_cast<std::size_t>(t - 1) * h.n + i];
       x.dist = rel.norm();
       x.dir = geom::dir_deg(rel);
-      x.near = x.dist < setup.visible_distance - 0.2;
+      x.near = x.dist < setup.visible_distance - 0.2 && !g.contested;
       const double u = std::min(setup.max_sigma, g.sigma + g.growth * t);
       x.margin = 1.0 + std::atan2(u, std::max(x.dist, 0.5)) * geom::kRad2Deg;
       x.seen_sigma = after_see_sigma(x.dist);

@@ -25,6 +25,9 @@ struct ViewTarget {
   double weight = 1.0;      // how much the decisions need it
   bool ball = false;
   bool required = false;  // every see keeps it in the cone when some neck can
+  // A player may kick it before the see: being within visible_distance now does not mean it is
+  // sensed then (a ball kicked away from beside us had been lost for 20 cycles).
+  bool contested = false;
 };
 
 struct ViewSetup {

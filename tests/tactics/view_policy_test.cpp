@@ -158,3 +158,33 @@ TEST(ViewPolicy, FocusGoesWhereItCutsTheWeightedErrorMost) {
 
 }  // namespace
 }  // namespace parallax::tactics
+
+namespace parallax::tactics {
+namespace {
+
+TEST(ViewPolicy, AContestedBallBesideUsStaysInTheCone) {
+  // The ball 1.5 m away with an opponent at it, and a stale player on the other side: sensed
+  // now, it may be kicked out of the sense radius before the see, so the cone keeps it; an
+  // uncontested one is left to the sense radius and the head goes to the player.
+  ViewSetup s;
+  s.narrow_ok = s.wide_ok = false;
+  s.cycles_since_see = 1;
+  ViewTarget b;
+  b.ball = b.required = true;
+  b.pos = Vec2(-0.5, 1.5);  // 108 degrees left of the body
+  b.sigma = 0.1;
+  b.weight = 8.0;
+  ViewTarget p;
+  p.pos = Vec2(15, -10);
+  p.sigma = 5.0;
+  std::vector<ViewTarget> t{b, p};
+  const ViewPlan free_ball = plan_view(s, t);
+  EXPECT_LT(std::fabs(geom::angle_diff_deg(geom::dir_deg(p.pos), free_ball.neck)), 60.0) << free_ball.neck;
+  t[0].contested = true;
+  t[0].growth = 0.9;
+  const ViewPlan kept = plan_view(s, t);
+  EXPECT_LT(std::fabs(geom::angle_diff_deg(geom::dir_deg(b.pos), kept.neck)), 60.0) << kept.neck;
+}
+
+}  // namespace
+}  // namespace parallax::tactics
