@@ -107,6 +107,7 @@ Command ear(bool on, std::optional<EarTeam> team, std::optional<EarMode> mode) {
   return make(CommandKind::kEar, s + "))");
 }
 Command synch_see() { return make(CommandKind::kSynchSee, "(synch_see)"); }
+Command gaussian_see() { return make(CommandKind::kGaussianSee, "(gaussian_see)"); }
 Command done() { return make(CommandKind::kDone, "(done)"); }
 Command bye() { return make(CommandKind::kBye, "(bye)"); }
 Command score() { return make(CommandKind::kScore, "(score)"); }

@@ -14,7 +14,7 @@ namespace parallax::rcss {
 enum class CommandKind {
   kDash, kTurn, kKick, kTackle, kCatch, kMove,  // body ("main") commands: one per cycle
   kTurnNeck, kSay, kPointTo, kAttentionTo, kChangeView, kChangeFocus, kEar,
-  kSynchSee, kDone, kBye, kInit, kReconnect, kScore, kSenseBody,
+  kSynchSee, kGaussianSee, kDone, kBye, kInit, kReconnect, kScore, kSenseBody,
   kCoachChangePlayerType, kCoachSay, kEye, kLook,
 };
 
@@ -59,6 +59,9 @@ enum class EarMode { kPartial, kComplete };
 Command ear(bool on, std::optional<EarTeam> team = std::nullopt,
             std::optional<EarMode> mode = std::nullopt);
 Command synch_see();
+// v19: gaussian distance noise instead of the quantisation for every later see (any protocol
+// version; cannot be undone). The server answers (ok gaussian_see).
+Command gaussian_see();
 Command done();
 Command bye();
 Command score();

@@ -70,6 +70,10 @@ const FieldTable<ServerParams>& server_fields() {
       {"nr_normal_halfs", &S::nr_normal_halfs}, {"nr_extra_halfs", &S::nr_extra_halfs},
       {"synch_mode", &S::synch_mode}, {"penalty_shoot_outs", &S::penalty_shoot_outs},
       {"max_focus_dist", &S::max_focus_dist},
+      {"dist_noise_rate", &S::dist_noise_rate},
+      {"focus_dist_noise_rate", &S::focus_dist_noise_rate},
+      {"land_dist_noise_rate", &S::land_dist_noise_rate},
+      {"land_focus_dist_noise_rate", &S::land_focus_dist_noise_rate},
   };
   return table;
 }
@@ -174,6 +178,10 @@ PlayerType default_player_type(const ServerParams& sp) {
   t.effort_max = sp.effort_init;
   t.effort_min = sp.effort_min;
   t.kick_power_rate = sp.kick_power_rate;
+  t.dist_noise_rate = sp.dist_noise_rate;
+  t.focus_dist_noise_rate = sp.focus_dist_noise_rate;
+  t.land_dist_noise_rate = sp.land_dist_noise_rate;
+  t.land_focus_dist_noise_rate = sp.land_focus_dist_noise_rate;
   return t;
 }
 

@@ -52,6 +52,10 @@ struct ServerParams {
   bool synch_mode = false, penalty_shoot_outs = true;
   // v18 observation ranges of the focus point
   double max_focus_dist = 40.0;
+  // v19 gaussian_see noise rates: every player type copies these (rcssserver heteroplayer.cpp,
+  // HeteroPlayer::setDefaultGaussianObservationParams) and prints them in its player_type.
+  double dist_noise_rate = 0.0125, focus_dist_noise_rate = 0.0125;
+  double land_dist_noise_rate = 0.00125, land_focus_dist_noise_rate = 0.00125;
   // every parameter as the server printed it, including those not typed above
   std::map<std::string, std::string> raw;
 
@@ -79,7 +83,7 @@ struct PlayerType {
   double ball_vel_far_length = 20.0, ball_vel_too_far_length = 40.0;
   double ball_max_observation_length = 125.096, flag_chg_far_length = 20.0;
   double flag_chg_too_far_length = 40.0, flag_max_observation_length = 125.096;
-  // v19 gaussian-see noise rates
+  // v19 gaussian-see noise rates (the observer's own type's are the ones his sees use)
   double dist_noise_rate = 0.0125, focus_dist_noise_rate = 0.0125;
   double land_dist_noise_rate = 0.00125, land_focus_dist_noise_rate = 0.00125;
 

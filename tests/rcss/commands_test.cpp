@@ -83,6 +83,9 @@ TEST(Commands, OtherPlayerCommandsRoundTrip) {
   EXPECT_EQ(to_string(e), "(ear (on opp partial))");
   EXPECT_EQ(to_string(reparse(cmd::ear(false))), "(ear (off))");
   EXPECT_EQ(reparse(cmd::synch_see()).head(), "synch_see");
+  EXPECT_EQ(cmd::gaussian_see().text, "(gaussian_see)");
+  EXPECT_EQ(cmd::gaussian_see().kind, CommandKind::kGaussianSee);
+  EXPECT_FALSE(cmd::gaussian_see().is_body());
   EXPECT_EQ(reparse(cmd::done()).head(), "done");
   EXPECT_EQ(reparse(cmd::bye()).head(), "bye");
   EXPECT_EQ(reparse(cmd::score()).head(), "score");

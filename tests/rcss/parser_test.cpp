@@ -62,6 +62,29 @@ TEST(Parser, PlayerTypeV19Fields) {
   EXPECT_NEAR(m.type.kickable_area(sp), 0.3 + 0.085 + 0.66, 1e-12);
 }
 
+TEST(Parser, GaussianSeeNoiseRates) {
+  // v19 prints the rates in every player_type (HeteroPlayer::serializeParams) and, as server
+  // params, in server_param; a v18 client gets neither and keeps rcssserver's defaults.
+  auto t = parse_as<PlayerTypeMsg>(
+      "(player_type (id 5)(player_decay 0.4)(dist_noise_rate 0.02)(focus_dist_noise_rate 0.03)"
+      "(land_dist_noise_rate 0.004)(land_focus_dist_noise_rate 0.005))");
+  EXPECT_DOUBLE_EQ(t.type.dist_noise_rate, 0.02);
+  EXPECT_DOUBLE_EQ(t.type.focus_dist_noise_rate, 0.03);
+  EXPECT_DOUBLE_EQ(t.type.land_dist_noise_rate, 0.004);
+  EXPECT_DOUBLE_EQ(t.type.land_focus_dist_noise_rate, 0.005);
+  const PlayerType d;
+  EXPECT_DOUBLE_EQ(d.dist_noise_rate, 0.0125);
+  EXPECT_DOUBLE_EQ(d.land_focus_dist_noise_rate, 0.00125);
+  auto s = parse_as<ServerParamMsg>("(server_param (dist_noise_rate 0.025)(land_dist_noise_rate 0.0025))");
+  EXPECT_DOUBLE_EQ(s.params.dist_noise_rate, 0.025);
+  EXPECT_DOUBLE_EQ(s.params.focus_dist_noise_rate, 0.0125);
+  // Type 0 is built from the server params, as HeteroPlayer::setDefaultGaussianObservationParams.
+  const PlayerType t0 = default_player_type(s.params);
+  EXPECT_DOUBLE_EQ(t0.dist_noise_rate, 0.025);
+  EXPECT_DOUBLE_EQ(t0.land_dist_noise_rate, 0.0025);
+  EXPECT_EQ(parse_as<OkMsg>("(ok gaussian_see)").text, "gaussian_see");
+}
+
 TEST(Parser, ChangePlayerTypeForms) {
   auto a = parse_as<ChangePlayerTypeMsg>("(change_player_type 2 12)");
   EXPECT_EQ(a.unum, 2);
