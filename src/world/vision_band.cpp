@@ -86,4 +86,66 @@ RelVelocity relative_velocity(double printed_dist, double dist_chg, double dir_c
   return r;
 }
 
+double GaussianDistance::log_likelihood(const geom::Vec2& rel) const {
+  const double d = rel.norm();
+  const double s0 = sigma(d, (rel - focus).norm());
+  const double s = std::max(1e-4, std::sqrt(s0 * s0 + extra_sigma * extra_sigma));
+  if (printed <= 0) {
+    // The server printed max(0, N(d, s)): 0 has the mass P(N(d, s) <= 0) = erfc(x) / 2.
+    const double x = d / (s * std::sqrt(2.0));
+    if (x < 5) return std::log(0.5 * std::erfc(x));
+    return -x * x - std::log(2.0 * x * std::sqrt(geom::kPi));  // erfc's asymptote: no log(0)
+  }
+  const double z = (printed - d) / s;
+  return -std::log(s) - 0.5 * z * z;
+}
+
+Band gaussian_band(const GaussianDistance& g, double dir_deg, double dir_halfwidth_deg, double k) {
+  if (!std::isfinite(g.printed) || !(k > 0) || !(g.rate >= 0) || !(g.focus_rate >= 0)) return Band{0, 0};
+  const double p = std::max(0.0, g.printed);
+  const double c = g.rate + g.focus_rate;
+  const double F = g.focus.norm();
+  if (!(F > 1e-9)) {
+    // fd = d: |p - d| <= k c d.
+    return Band{p / (1 + k * c), k * c < 1 ? p / (1 - k * c) : std::max(250.0, 10 * p)};
+  }
+  // fd is largest where the direction is furthest from the focus point's direction.
+  const double delta = std::min(180.0, std::fabs(geom::angle_diff_deg(dir_deg, geom::dir_deg(g.focus))) +
+                                           std::fabs(dir_halfwidth_deg));
+  const double cos_delta = std::cos(delta * geom::kDeg2Rad);
+  auto s_max = [&](double d) {
+    return g.sigma(d, std::sqrt(std::max(0.0, d * d + F * F - 2 * d * F * cos_delta)));
+  };
+  // Both d + k s(d) and d - k s(d) increase with d while k c < 1 (|d fd / d d| <= 1).
+  auto bisect = [](auto f, double target, double a, double b) {
+    for (int i = 0; i < 60; ++i) {
+      const double m = 0.5 * (a + b);
+      (f(m) >= target ? b : a) = m;
+    }
+    return 0.5 * (a + b);
+  };
+  auto upper = [&](double d) { return d + k * s_max(d); };
+  auto lower = [&](double d) { return d - k * s_max(d); };
+  const double lo = upper(0) >= p ? 0.0 : bisect(upper, p, 0.0, p);
+  if (!(k * c < 1)) return Band{lo, std::max(250.0, 10 * p + k * g.focus_rate * F)};
+  double b = std::max(2 * p, 1.0);
+  while (lower(b) <= p && b < 1e6) b *= 2;
+  const double hi = bisect(lower, p + 1e-12, p, b);
+  return Band{lo, std::max(lo, hi)};
+}
+
+RelVelocity relative_velocity_gaussian(double printed_dist, double dist_chg, double dir_chg,
+                                       double rel_sigma) {
+  RelVelocity r;
+  const double d = std::max(printed_dist, 0.1);
+  r.v = geom::Vec2(dist_chg, dir_chg * geom::kDeg2Rad * d);
+  // dist_chg = Quantize(raw * printed / d, 0.01): +-0.005 of rounding (uniform), and the factor
+  // printed / d = 1 + N(0, rel_sigma). dir_chg is rounded to 0.1 degree, and turned into a speed
+  // with the printed distance, so the same factor scales it.
+  const double rel = std::max(0.0, rel_sigma);
+  r.sigma_along = std::hypot(0.005 / std::sqrt(3.0), rel * std::fabs(dist_chg)) + 0.003;
+  r.sigma_across = std::hypot(0.05 * geom::kDeg2Rad * d / std::sqrt(3.0), rel * std::fabs(r.v.y())) + 0.003;
+  return r;
+}
+
 }  // namespace parallax::world

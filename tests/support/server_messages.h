@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <string>
 
 #include "geom/angle.h"
@@ -56,6 +57,20 @@ inline std::string make_see(int t, const geom::Vec2& me, double head, const geom
   s += buf;
   return s;
 }
+
+// rcssserver's gaussian_see distance (visualsenderplayer.cpp, GaussianObservation::calcDistImpl):
+// max(0, N(d, d * rate + fd * focus_rate)), with the generator `rng`.
+inline double gaussian_distance(double d, double fd, double rate, double focus_rate, std::mt19937& rng) {
+  const double sd = d * rate + fd * focus_rate;
+  if (!(sd > 0)) return std::max(0.0, d);
+  return std::max(0.0, std::normal_distribution<double>(d, sd)(rng));
+}
+
+// The rates of a default player type (rcssserver serverparam.cpp DIST_NOISE_RATE and friends).
+struct GaussianRates {
+  double rate = 0.0125, focus_rate = 0.0125;            // ball and players
+  double land_rate = 0.00125, land_focus_rate = 0.00125;  // flags and goals
+};
 
 inline constexpr const char* kSb =
     "(sense_body %d (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) "
