@@ -69,12 +69,24 @@ static Band flag_band(const rcss::SeenLandmark& lm, const Vec2& focus) {
   return invert_distance_focus(lm.rel.dist, 0.01, focus, lm.rel.dir, 0.5);
 }
 
-ConvexPolygon flag_region(const rcss::SeeMsg& see, bool flip, double head, double dir_half, const Vec2& focus) {
+GaussianDistance FlagGaussian::for_flag(double printed, double head, const Vec2& focus) const {
+  GaussianDistance g;
+  g.printed = printed;
+  g.rate = rate;
+  g.focus_rate = focus_rate;
+  if (focus.squaredNorm() >= 1e-12) g.focus = geom::rotate(focus, head);
+  return g;
+}
+
+ConvexPolygon flag_region(const rcss::SeeMsg& see, bool flip, double head, double dir_half, const Vec2& focus,
+                          const FlagGaussian* gauss) {
   ConvexPolygon region;
   bool first = true;
   for (const auto& lm : see.landmarks) {
     if (!lm.index) continue;
-    const Band b = flag_band(lm, focus);
+    const Band b = gauss ? gaussian_band(gauss->for_flag(lm.rel.dist, head, focus), head + lm.rel.dir, dir_half,
+                                         kGaussianFlagBandK)
+                         : flag_band(lm, focus);
     // The observer is at flag - polar(r, head + dir): a sector around the flag, facing back.
     const double back = head + lm.rel.dir + 180.0;
     const ConvexPolygon s = ConvexPolygon::sector(landmark_pos(*lm.index, flip), b.lo, b.hi,
@@ -84,6 +96,18 @@ ConvexPolygon flag_region(const rcss::SeeMsg& see, bool flip, double head, doubl
     if (region.empty()) break;
   }
   return region;
+}
+
+LogLikelihood flag_log_likelihood(const rcss::SeeMsg& see, bool flip, double head, const Vec2& focus,
+                                  const FlagGaussian& gauss) {
+  std::vector<std::pair<Vec2, GaussianDistance>> flags;
+  for (const auto& lm : see.landmarks)
+    if (lm.index) flags.emplace_back(landmark_pos(*lm.index, flip), gauss.for_flag(lm.rel.dist, head, focus));
+  return [flags = std::move(flags)](const Vec2& p) {
+    double sum = 0;
+    for (const auto& [pos, g] : flags) sum += g.log_likelihood(pos - p);
+    return sum;
+  };
 }
 
 void SelfLocalizer::predict(const Vec2& displacement, double sigma) {
@@ -100,7 +124,8 @@ void SelfLocalizer::reset(const Vec2& pos, double sigma) {
 
 std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
                                              const AngleBand& head_prior,
-                                             const std::optional<Vec2>& pos_guess) {
+                                             const std::optional<Vec2>& pos_guess,
+                                             const FlagGaussian* gauss) {
   // 1. Head interval: from the nearest line (rounded to a degree), cut by the prediction.
   AngleBand head = head_prior;
   if (const auto* line = nearest_line(see)) {
@@ -110,11 +135,11 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
     if (auto p = mean_position(see, flip, h)) h = *head_from_line(*line, *p, flip);
     // Near a line (or outside the pitch) the side is ambiguous and the head may be off by 180
     // or belong to the other line: keep the first candidate the flags agree with.
-    if (flag_region(see, flip, h, 1.0, focus_).empty()) {
+    if (flag_region(see, flip, h, 1.0, focus_, gauss).empty()) {
       for (const auto& l : see.lines) {
         for (double turn : {0.0, 180.0}) {
           const double c = geom::normalize_deg(*head_from_line(l, rough, flip) + turn);
-          if (!flag_region(see, flip, c, 1.0, focus_).empty()) {
+          if (!flag_region(see, flip, c, 1.0, focus_, gauss).empty()) {
             h = c;
             goto found;
           }
@@ -139,7 +164,7 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
     SelfFix fix;
     fix.head = head.centre;
     fix.head_half = head.half;
-    fix.region = flag_region(see, flip, head.centre, 0.5 + head.half, focus_);
+    fix.region = flag_region(see, flip, head.centre, 0.5 + head.half, focus_, gauss);
     if (fix.region.area() > 0) {
       fix.pos = fix.region.centroid();
     } else if (auto p = mean_position(see, flip, head.centre)) {
@@ -166,18 +191,20 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
   const bool use_prior = has_prior_ && prior_sigma < 5.0;
   for (int i = 0; i < n; ++i) {
     const double h = n == 1 ? head.centre : head.centre - head.half + head.half * 2.0 * i / (n - 1);
-    ConvexPolygon r = flag_region(see, flip, h, 0.5, focus_);
+    ConvexPolygon r = flag_region(see, flip, h, 0.5, focus_, gauss);
     if (r.area() <= 0) continue;
     const double axis = geom::dir_deg(r.vertices().front() - r.centroid());
-    Moments m = truncated_moments(r, mean_, cov_, axis, !use_prior, 8, 8);
+    // gaussian_see: the flags' likelihood weights the region (and its mass the candidate).
+    const LogLikelihood lik = gauss ? flag_log_likelihood(see, flip, h, focus_, *gauss) : LogLikelihood();
+    Moments m = truncated_moments(r, mean_, cov_, axis, !use_prior, &lik, 8, 8);
     if (!m.ok) continue;
-    if (!use_prior) m.log_mass = std::log(r.area());
+    if (!use_prior && !gauss) m.log_mass = std::log(r.area());
     cands.push_back({h, std::move(r), m});
   }
   if (cands.empty() && use_prior) {
     // The prediction disagrees with every candidate (a collision, a referee move): flags only.
     has_prior_ = false;
-    return update(see, flip, head, pos_guess);
+    return update(see, flip, head, pos_guess, gauss);
   }
   SelfFix fix;
   if (cands.empty()) {

@@ -24,6 +24,11 @@ ConvexPolygon Sighting::region() const {
   return ConvexPolygon::sector(origin, lo, hi, dir - dir_halfwidth - side, dir + dir_halfwidth + side);
 }
 
+LogLikelihood Sighting::log_likelihood() const {
+  if (!gauss) return {};
+  return [g = *gauss, o = origin](const Vec2& p) { return g.log_likelihood(p - o); };
+}
+
 namespace {
 
 // The velocity after a known push (our own kick): accel added, the speed capped as the server's
@@ -201,10 +206,12 @@ class DenoiserFilter final : public TrackFilter {
     const ConvexPolygon sector = s.region();
     ConvexPolygon domain = sector.intersect(reach_region(m));
     if (domain.area() <= 0) domain = sector;
+    // With gaussian_see the region is a confidence band and the printed distance weights it.
     const Vec2 mu = x_.head<2>();
     const Matrix2d Pxx = P_.block<2, 2>(0, 0);
-    Moments mo = truncated_moments(domain, mu, Pxx, s.dir, false);
-    if (!mo.ok) mo = truncated_moments(sector, mu, Pxx, s.dir, false);
+    const LogLikelihood lik = s.log_likelihood();
+    Moments mo = truncated_moments(domain, mu, Pxx, s.dir, false, &lik);
+    if (!mo.ok) mo = truncated_moments(sector, mu, Pxx, s.dir, false, &lik);
     if (!mo.ok) {
       reset(s, m);
       return;
@@ -312,7 +319,8 @@ class DenoiserFilter final : public TrackFilter {
 
   void reset(const Sighting& s, const Motion& m) {
     const ConvexPolygon sector = s.region();
-    const Moments mo = truncated_moments(sector, s.centre(), Matrix2d::Identity(), s.dir, true);
+    const LogLikelihood lik = s.log_likelihood();
+    const Moments mo = truncated_moments(sector, s.centre(), Matrix2d::Identity(), s.dir, true, &lik);
     x_.head<2>() = mo.ok ? mo.mean : s.centre();
     P_ = Mat4::Zero();
     P_.block<2, 2>(0, 0) = mo.ok ? mo.cov : Matrix2d::Identity() * 0.25;

@@ -7,6 +7,7 @@
 
 #include "geom/polygon.h"
 #include "world/reach_table.h"
+#include "world/truncated_gaussian.h"
 #include "world/vision_band.h"
 
 namespace parallax::world {
@@ -16,14 +17,22 @@ struct Sighting {
   geom::Vec2 origin{0, 0};      // the observer's estimated position
   double dir = 0;               // global direction of the sighting (degrees)
   double dir_halfwidth = 0.5;   // rounding plus the head estimate's uncertainty
-  Band band;                    // exact band of true distances (before the self margin)
+  Band band;                    // exact band of true distances (before the self margin); with
+                                // gaussian_see a kGaussianBandK-sigma confidence band
   double self_margin = 0;       // widening for the self estimate's uncertainty (metres)
+  // gaussian_see: the printed distance's likelihood, which the denoiser weights the band by (the
+  // quantised model's likelihood is flat on the band, so it needs none).
+  std::optional<GaussianDistance> gauss;
   // Measured velocity (post-decay, global) from dist_chg/dir_chg, with 1-sigma errors along and
   // across the line of sight.
   std::optional<geom::Vec2> vel;
   double vel_sigma_along = 0, vel_sigma_across = 0;
 
-  geom::Vec2 centre() const { return origin + geom::polar(band.mid(), dir); }
+  // The band's middle, or with gaussian_see the printed distance (the gaussian band's middle
+  // lies k^2 c^2 beyond it: about 11 cm at 20 m).
+  geom::Vec2 centre() const { return origin + geom::polar(gauss ? gauss->printed : band.mid(), dir); }
+  // The likelihood over positions (our frame) for truncated_moments; empty without gaussian_see.
+  LogLikelihood log_likelihood() const;
   geom::ConvexPolygon region() const;
 };
 

@@ -45,6 +45,11 @@ void WorldModel::on_message(const rcss::Message& msg) {
   const bool mode_changed = game_.on_message(msg);
   if (std::holds_alternative<rcss::InitMsg>(msg)) {
     self_ = SelfState{};
+    gaussian_see_ = false;  // a new player on the server: gaussian_see is off until asked again
+  } else if (auto* ok = std::get_if<rcss::OkMsg>(&msg)) {
+    // Player::gaussian_see() answers "(ok gaussian_see)"; every see after it is gaussian
+    // (VisualSenderPlayerV1::sendVisual picks the observation model at each see).
+    if (ok->text == "gaussian_see") gaussian_see_ = true;
   } else if (std::holds_alternative<rcss::ServerParamMsg>(msg)) {
     reach_.clear();
     default_reach_ = ReachTable(game_.server(), game_.player_type(0));
@@ -276,20 +281,46 @@ Sighting WorldModel::make_sighting(const rcss::Polar& rel) const {
   s.origin = self_.pos;
   s.dir = geom::normalize_deg(self_.head() + rel.dir);
   s.dir_halfwidth = 0.5 + 0.5 * std::min(self_.head_half, 5.0);
-  if (self_.focus_dist > 1e-6) {
-    const Vec2 focus = polar(self_.focus_dist, self_.head() + self_.focus_dir);
+  const bool focused = self_.focus_dist > 1e-6;
+  const Vec2 focus = focused ? polar(self_.focus_dist, self_.head() + self_.focus_dir) : Vec2(0, 0);
+  double rel_sigma = 0;  // gaussian_see: the distance's relative 1-sigma error
+  if (gaussian_see_) {
+    // GaussianObservation::calcDist: our own type's dist_noise_rate and focus_dist_noise_rate.
+    const auto& type = game_.self_type();
+    GaussianDistance g;
+    g.printed = rel.dist;
+    g.rate = type.dist_noise_rate;
+    g.focus_rate = type.focus_dist_noise_rate;
+    g.focus = focus;
+    g.extra_sigma = std::min(self_.pos_sigma, 2.0);
+    s.band = gaussian_band(g, s.dir, s.dir_halfwidth, kGaussianBandK);
+    const double d = std::max(rel.dist, 0.1);
+    rel_sigma = g.sigma_at(polar(d, s.dir)) / d;
+    s.gauss = g;
+  } else if (focused) {
     s.band = invert_distance_focus(rel.dist, game_.server().quantize_step, focus, s.dir, s.dir_halfwidth);
   } else {
     s.band = invert_distance(rel.dist, game_.server().quantize_step);
   }
   s.self_margin = 2.0 * std::min(self_.pos_sigma, 2.0) + 0.005;
   if (rel.dist_chg && rel.dir_chg && std::isfinite(*rel.dist_chg) && std::isfinite(*rel.dir_chg)) {
-    const RelVelocity rv = relative_velocity(rel.dist, *rel.dist_chg, *rel.dir_chg);
+    const RelVelocity rv = gaussian_see_ ? relative_velocity_gaussian(rel.dist, *rel.dist_chg, *rel.dir_chg, rel_sigma)
+                                         : relative_velocity(rel.dist, *rel.dist_chg, *rel.dir_chg);
     s.vel = Vec2(geom::rotate(rv.v, s.dir) + self_.vel);
     s.vel_sigma_along = rv.sigma_along;
     s.vel_sigma_across = rv.sigma_across + rel.dist * self_.head_half * geom::kDeg2Rad * 0.0;
   }
   return s;
+}
+
+FlagGaussian WorldModel::flag_gaussian() const {
+  // GaussianObservation::calcDistLandmark: our own type's land_dist_noise_rate and
+  // land_focus_dist_noise_rate (the focus point is the localiser's, set_focus).
+  const auto& type = game_.self_type();
+  FlagGaussian g;
+  g.rate = type.land_dist_noise_rate;
+  g.focus_rate = type.land_focus_dist_noise_rate;
+  return g;
 }
 
 void WorldModel::on_see(const rcss::SeeMsg& see) {
@@ -308,7 +339,8 @@ void WorldModel::update_self(const rcss::SeeMsg& see) {
   if (self_.localized) guess = self_.pos;
   const double head_before = self_.head();
   localizer_.set_focus(polar(self_.focus_dist, self_.focus_dir));
-  const auto fix = localizer_.update(see, flip(), head_band_, guess);
+  const FlagGaussian fg = flag_gaussian();
+  const auto fix = localizer_.update(see, flip(), head_band_, guess, gaussian_see_ ? &fg : nullptr);
   if (!fix) return;
   // The dead-reckoned step used the predicted head; redo its direction with the seen one.
   (void)head_before;

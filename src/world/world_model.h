@@ -74,6 +74,11 @@ class WorldModel {
   // True when the ball is within our kickable area.
   bool ball_kickable() const;
 
+  // True once the server confirmed (gaussian_see) with "(ok gaussian_see)": from then on ball,
+  // player and flag distances are read as gaussian samples (vision_band.h). The server cannot
+  // switch back, so neither does this (a new init does: it is a new player).
+  bool gaussian_see() const { return gaussian_see_; }
+
  private:
   struct Track {
     PlayerState state;
@@ -92,6 +97,8 @@ class WorldModel {
   void follow_referee();
   void refresh_public();
   Sighting make_sighting(const rcss::Polar& rel) const;
+  // gaussian_see's flag model for our own type and the focus point, for the localiser.
+  FlagGaussian flag_gaussian() const;
   // `collided`: this step's sense_body reports us colliding with the ball.
   Motion ball_motion(bool collided = false) const;
   Motion player_motion(const Track& t) const;
@@ -123,6 +130,7 @@ class WorldModel {
   double view_angle_ = 120;
   rcss::ViewWidth view_width_ = rcss::ViewWidth::kNormal;
   std::optional<rcss::Side> catch_side_;  // a goalie of this side caught the ball
+  bool gaussian_see_ = false;
   int heard_pass_receiver_ = 0;
   long heard_pass_cycle_ = -1000;
 };

@@ -72,6 +72,49 @@ struct GaussianRates {
   double land_rate = 0.00125, land_focus_rate = 0.00125;  // flags and goals
 };
 
+// make_see with gaussian_see distances: every flag within 30 degrees and the ball, their
+// distances drawn from the server's model and printed unrounded (6 significant digits, as the
+// server's stream prints them), directions rounded; the focus point at the observer (fd = d).
+// The observer stands still; the ball moves with `ball_vel` and, closer than ball_vel_far_length
+// (20 m, where the server always prints it), shows dist_chg and dir_chg as
+// GaussianObservation::calcVel prints them. The line keeps the quantisation (lines ignore
+// gaussian_see).
+inline std::string make_gaussian_see(int t, const geom::Vec2& me, double head, const geom::Vec2& ball,
+                                     std::mt19937& rng, const GaussianRates& r = {},
+                                     const geom::Vec2& ball_vel = geom::Vec2(0, 0)) {
+  std::string s = "(see " + std::to_string(t);
+  char buf[160];
+  auto dir_of = [&](const geom::Vec2& p) { return std::rint(geom::normalize_deg(geom::dir_deg(p - me) - head)); };
+  for (int i = 0; i < rcss::landmark_count(); ++i) {
+    const auto& lm = rcss::landmark(i);
+    const double dir = dir_of(lm.pos);
+    if (std::fabs(dir) > 30) continue;
+    const double d = (lm.pos - me).norm();
+    std::snprintf(buf, sizeof buf, " ((%s) %g %.0f)", lm.name.c_str(),
+                  gaussian_distance(d, d, r.land_rate, r.land_focus_rate, rng), dir);
+    s += buf;
+  }
+  const double bd = (ball - me).norm();
+  const double printed = gaussian_distance(bd, bd, r.rate, r.focus_rate, rng);
+  if (bd < 20.0 && bd > 0) {
+    const geom::Vec2 e = (ball - me) / bd;
+    const double raw = ball_vel.dot(e);
+    const double dc = (ball_vel.y() * e.x() - ball_vel.x() * e.y()) / bd * geom::kRad2Deg;
+    const double dir_chg = dc == 0.0 ? 0.0 : world::quantize(dc, 0.1);
+    const double dist_chg = world::quantize(raw * (printed / bd), 0.01);
+    std::snprintf(buf, sizeof buf, " ((b) %g %.0f %g %g)", printed, dir_of(ball), dist_chg, dir_chg);
+  } else {
+    std::snprintf(buf, sizeof buf, " ((b) %g %.0f)", printed, dir_of(ball));
+  }
+  s += buf;
+  const double to_line = (52.5 - me.x()) / std::cos(head * geom::kDeg2Rad);
+  const double dist_line = world::printed_distance(to_line, to_line, 0.01);
+  const double ldir = std::rint(head > 0 ? -90 + head : 90 + head);
+  std::snprintf(buf, sizeof buf, " ((l r) %.1f %.0f))", dist_line, -ldir);
+  s += buf;
+  return s;
+}
+
 inline constexpr const char* kSb =
     "(sense_body %d (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) "
     "(kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0) "
