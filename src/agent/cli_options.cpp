@@ -79,6 +79,9 @@ ParsedOptions parse_player_options(const std::vector<std::string>& args) {
        "world-model estimator: denoiser or baseline")
       ("say", po::value(&o.say)->default_value(true),
        "say the ball and players to teammates and use what they say (true or false)")
+      ("gaussian-see", po::value(&o.gaussian_see)->default_value(false)->implicit_value(true),
+       "ask the server (v19) for gaussian distance noise instead of quantised distances; the world "
+       "model switches on the server's (ok gaussian_see) (true or false; alone: true)")
       ("see-wait-ms", po::value(&o.clock.see_wait_ms)->default_value(40),
        "real time: longest wait for a see that is due this cycle")
       ("hear-wait-ms", po::value(&o.clock.hear_wait_ms)->default_value(5),

@@ -11,7 +11,18 @@
 
 namespace parallax::agent {
 
+std::vector<rcss::Command> after_connect_commands(const PlayerOptions& opts) {
+  std::vector<rcss::Command> out;
+  if (opts.gaussian_see) out.push_back(rcss::cmd::gaussian_see());
+  return out;
+}
+
 namespace {
+
+// --gaussian-see: a request the server has not confirmed after this many sense_bodies (the
+// datagram was lost) is sent again, at most kGaussianSeeRetries times.
+constexpr int kGaussianSeeRetryCycles = 10;
+constexpr int kGaussianSeeRetries = 2;
 
 class PlayerRunner {
  public:
@@ -81,6 +92,15 @@ class PlayerRunner {
     if (std::holds_alternative<rcss::InitMsg>(msg) || std::holds_alternative<rcss::ReconnectMsg>(msg)) {
       recorder_.open(std::to_string(agent_.world().game().unum()));
       if (opts_.verbose) std::cerr << who() << ": connected\n";
+      for (const auto& c : after_connect_commands(opts_)) session_.send(c.text);
+      gaussian_wait_ = 0;
+      gaussian_retries_ = 0;
+    }
+    if (opts_.gaussian_see && std::holds_alternative<rcss::SenseBodyMsg>(msg) && !agent_.world().gaussian_see() &&
+        gaussian_retries_ < kGaussianSeeRetries && ++gaussian_wait_ >= kGaussianSeeRetryCycles) {
+      session_.send(rcss::cmd::gaussian_see().text);
+      gaussian_wait_ = 0;
+      ++gaussian_retries_;
     }
     if (auto* sp = std::get_if<rcss::ServerParamMsg>(&msg)) clock_.set_synch_mode(sp->params.synch_mode);
     if (auto* fs = std::get_if<rcss::FullStateMsg>(&msg)) truth_ = *fs;  // measurement only
@@ -139,6 +159,7 @@ class PlayerRunner {
   boost::asio::steady_timer timer_;
   MessageRecorder recorder_;
   RuntimeStats stats_;
+  int gaussian_wait_ = 0, gaussian_retries_ = 0;  // --gaussian-see not yet confirmed
 };
 
 }  // namespace
