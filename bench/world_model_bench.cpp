@@ -2,7 +2,8 @@
 // other players (22 on the field with the observer). The see comes from a recorded match in
 // ../shared/data (PARALLAX_SHARED_DATA overrides) when it is there: the see with the most objects
 // among match-01's left players; without it, the busiest see of the bundled sample (18 players).
-// The label says how many players the benchmarked see holds.
+// The label says how many players the benchmarked see holds. Arg 2 is the denoiser after
+// (ok gaussian_see): the same see read as gaussian samples (likelihood-weighted regions).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -87,6 +88,7 @@ void BM_WorldModelCycle(benchmark::State& state) {
   cfg.estimator = state.range(0) ? world::Estimator::kDenoiser : world::Estimator::kBaseline;
   world::WorldModel base(rec.team, cfg);
   for (const auto& m : rec.prefix) base.on_message(m);
+  if (state.range(0) == 2) base.on_message(*rcss::parse_message("(ok gaussian_see)").message);
   for (auto _ : state) {
     state.PauseTiming();
     world::WorldModel wm = base;
@@ -95,9 +97,10 @@ void BM_WorldModelCycle(benchmark::State& state) {
     wm.on_message(rec.see);
     benchmark::DoNotOptimize(wm.ball().pos);
   }
-  state.SetLabel(std::string(state.range(0) ? "denoiser" : "baseline") + ", see with " +
+  const char* names[] = {"baseline", "denoiser", "denoiser, gaussian_see"};
+  state.SetLabel(std::string(names[state.range(0)]) + ", see with " +
                  std::to_string(rec.players + 1) + " players on the field");
 }
-BENCHMARK(BM_WorldModelCycle)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->Iterations(400)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_WorldModelCycle)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->Iterations(400)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
