@@ -453,15 +453,19 @@ void WorldModel::check_view_cone() {
   // What should have been seen and was not is somewhere else: move it just out of the cone.
   const double half = 0.5 * view_angle_;
   const double close = game_.server().visible_distance;
-  auto push_out = [&](TrackFilter& f) {
+  // `sure`: the object is sensed within visible_distance whatever its error (the ball always
+  // is, rcssserver sendBall); an uncertain ball estimate beside us had otherwise stayed there,
+  // unseen, for 80 cycles, because its error made both tests below too timid.
+  auto push_out = [&](TrackFilter& f, bool sure) {
     const Vec2 rel = f.pos() - self_.pos;
     const double d = rel.norm();
     if (!(d > 1e-6)) return;
     const double sig = f.pos_sigma();
     const double a = geom::angle_diff_deg(geom::dir_deg(rel), self_.head());
-    const double margin = std::atan2(std::min(sig, 3.0), d) * geom::kRad2Deg;
+    double margin = std::atan2(std::min(sig, 3.0), d) * geom::kRad2Deg;
+    if (sure) margin = std::min(margin, 0.5 * (half - 1.0));
     const bool in_cone = std::fabs(a) < half - 1.0 - margin && d < 100.0;
-    const bool in_close = d < close - 0.2 - sig;
+    const bool in_close = d < close - 0.2 - (sure ? 0.0 : sig);
     if (!in_cone && !in_close) return;
     Vec2 target = f.pos();
     if (in_cone) {
@@ -474,8 +478,8 @@ void WorldModel::check_view_cone() {
   };
   for (auto* list : {&mates_, &opps_})
     for (auto& t : *list)
-      if (!t.updated && t.filter) push_out(*t.filter);
-  if (ball_filter_ && ball_.age > 0) push_out(*ball_filter_);
+      if (!t.updated && t.filter) push_out(*t.filter, false);
+  if (ball_filter_ && ball_.age > 0) push_out(*ball_filter_, true);
 }
 
 void WorldModel::refresh_public() {

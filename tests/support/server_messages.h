@@ -27,7 +27,7 @@ inline rcss::Message parse(const std::string& s) {
 // for the flags and one ball at `ball`; `focus` (server frame) is the v18 focus point, none for
 // the default at the observer.
 inline std::string make_see(int t, const geom::Vec2& me, double head, const geom::Vec2& ball,
-                            const geom::Vec2* focus = nullptr) {
+                            const geom::Vec2* focus = nullptr, bool with_ball = true) {
   std::string s = "(see " + std::to_string(t);
   auto rel = [&](const geom::Vec2& p, double q, double& d, double& dir) {
     const geom::Vec2 r = p - me;
@@ -48,7 +48,7 @@ inline std::string make_see(int t, const geom::Vec2& me, double head, const geom
   rel(ball, 0.1, d, dir);
   char buf[64];
   std::snprintf(buf, sizeof buf, " ((b) %.1f %.0f)", d, dir);
-  s += buf;
+  if (with_ball) s += buf;
   // The right goal line straight ahead (facing +x from inside the pitch).
   const double to_line = (52.5 - me.x()) / std::cos(head * geom::kDeg2Rad);
   const double dist_line = world::printed_distance(to_line, to_line, 0.01);

@@ -170,3 +170,27 @@ TEST(WorldModel, FlagsSeenWithAFocusPointLocaliseWithIt) {
 
 }  // namespace
 }  // namespace parallax::world
+
+namespace parallax::world {
+namespace {
+
+// A ball estimate beside us with a large error (unseen for a while, looking away) that the sense
+// radius does not confirm is moved out of it: the ball is always sensed within visible_distance.
+TEST(WorldModel, UnsensedBallBesideUsIsMovedOutOfTheSenseRadius) {
+  const geom::Vec2 me(0.0, 0.0), ball(1.0, 0.5);
+  WorldModel wm("Parallax");
+  wm.on_message(parse("(init l 7 play_on)"));
+  wm.on_message(parse(test::sb(1)));
+  wm.on_message(parse(make_see(1, me, 0.0, ball)));
+  // Twenty cycles without seeing or sensing it, then a see of the flags only: its error is
+  // metres by now, but it is not within 3 m.
+  for (int t = 2; t <= 20; ++t) wm.on_message(parse(test::sb(t)));
+  ASSERT_GT(wm.ball().pos_sigma, 1.0);
+  ASSERT_LT(geom::dist(wm.ball().pos, me), 2.8);
+  wm.on_message(parse(test::sb(21)));
+  wm.on_message(parse(make_see(21, me, 0.0, ball, nullptr, false)));
+  EXPECT_GE(geom::dist(wm.ball().pos, wm.self().pos), 3.0);
+}
+
+}  // namespace
+}  // namespace parallax::world
