@@ -78,15 +78,25 @@ GaussianDistance FlagGaussian::for_flag(double printed, double head, const Vec2&
   return g;
 }
 
+std::vector<Band> flag_bands(const rcss::SeeMsg& see, const Vec2& focus) {
+  std::vector<Band> out;
+  out.reserve(see.landmarks.size());
+  for (const auto& lm : see.landmarks) out.push_back(lm.index ? flag_band(lm, focus) : Band{0, 0});
+  return out;
+}
+
 ConvexPolygon flag_region(const rcss::SeeMsg& see, bool flip, double head, double dir_half, const Vec2& focus,
-                          const FlagGaussian* gauss) {
+                          const FlagGaussian* gauss, const std::vector<Band>* bands) {
   ConvexPolygon region;
   bool first = true;
-  for (const auto& lm : see.landmarks) {
+  const bool cached = bands && bands->size() == see.landmarks.size();
+  for (std::size_t i = 0; i < see.landmarks.size(); ++i) {
+    const auto& lm = see.landmarks[i];
     if (!lm.index) continue;
-    const Band b = gauss ? gaussian_band(gauss->for_flag(lm.rel.dist, head, focus), head + lm.rel.dir, dir_half,
-                                         kGaussianFlagBandK)
-                         : flag_band(lm, focus);
+    const Band b = gauss    ? gaussian_band(gauss->for_flag(lm.rel.dist, head, focus), head + lm.rel.dir, dir_half,
+                                            kGaussianFlagBandK)
+                   : cached ? (*bands)[i]
+                            : flag_band(lm, focus);
     // The observer is at flag - polar(r, head + dir): a sector around the flag, facing back.
     const double back = head + lm.rel.dir + 180.0;
     const ConvexPolygon s = ConvexPolygon::sector(landmark_pos(*lm.index, flip), b.lo, b.hi,
@@ -126,6 +136,9 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
                                              const AngleBand& head_prior,
                                              const std::optional<Vec2>& pos_guess,
                                              const FlagGaussian* gauss) {
+  // The flags' bands once for every candidate head below (with a focus point each is a bisection).
+  const std::vector<Band> bands = gauss ? std::vector<Band>() : flag_bands(see, focus_);
+  const std::vector<Band>* bp = gauss ? nullptr : &bands;
   // 1. Head interval: from the nearest line (rounded to a degree), cut by the prediction.
   AngleBand head = head_prior;
   if (const auto* line = nearest_line(see)) {
@@ -135,11 +148,11 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
     if (auto p = mean_position(see, flip, h)) h = *head_from_line(*line, *p, flip);
     // Near a line (or outside the pitch) the side is ambiguous and the head may be off by 180
     // or belong to the other line: keep the first candidate the flags agree with.
-    if (flag_region(see, flip, h, 1.0, focus_, gauss).empty()) {
+    if (flag_region(see, flip, h, 1.0, focus_, gauss, bp).empty()) {
       for (const auto& l : see.lines) {
         for (double turn : {0.0, 180.0}) {
           const double c = geom::normalize_deg(*head_from_line(l, rough, flip) + turn);
-          if (!flag_region(see, flip, c, 1.0, focus_, gauss).empty()) {
+          if (!flag_region(see, flip, c, 1.0, focus_, gauss, bp).empty()) {
             h = c;
             goto found;
           }
@@ -164,7 +177,7 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
     SelfFix fix;
     fix.head = head.centre;
     fix.head_half = head.half;
-    fix.region = flag_region(see, flip, head.centre, 0.5 + head.half, focus_, gauss);
+    fix.region = flag_region(see, flip, head.centre, 0.5 + head.half, focus_, gauss, bp);
     if (fix.region.area() > 0) {
       fix.pos = fix.region.centroid();
     } else if (auto p = mean_position(see, flip, head.centre)) {
@@ -191,7 +204,7 @@ std::optional<SelfFix> SelfLocalizer::update(const rcss::SeeMsg& see, bool flip,
   const bool use_prior = has_prior_ && prior_sigma < 5.0;
   for (int i = 0; i < n; ++i) {
     const double h = n == 1 ? head.centre : head.centre - head.half + head.half * 2.0 * i / (n - 1);
-    ConvexPolygon r = flag_region(see, flip, h, 0.5, focus_, gauss);
+    ConvexPolygon r = flag_region(see, flip, h, 0.5, focus_, gauss, bp);
     if (r.area() <= 0) continue;
     const double axis = geom::dir_deg(r.vertices().front() - r.centroid());
     // gaussian_see: the flags' likelihood weights the region (and its mass the candidate).

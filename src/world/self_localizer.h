@@ -74,9 +74,13 @@ std::optional<double> head_from_line(const rcss::SeenLine& line, const geom::Vec
 
 // Observer positions consistent with every flag for head `head` (our frame); empty when none.
 // `focus`: the see's focus point in the head frame (zero: at the observer). With `gauss`, each
-// flag's distance band is its gaussian_see confidence band instead.
+// flag's distance band is its gaussian_see confidence band instead. `bands`: the quantised bands
+// of see.landmarks, index for index, when already computed (they do not depend on the head).
 geom::ConvexPolygon flag_region(const rcss::SeeMsg& see, bool flip, double head, double dir_half = 0.5,
-                                const geom::Vec2& focus = geom::Vec2::Zero(), const FlagGaussian* gauss = nullptr);
+                                const geom::Vec2& focus = geom::Vec2::Zero(), const FlagGaussian* gauss = nullptr,
+                                const std::vector<Band>* bands = nullptr);
+// The quantised distance band of every landmark of the see (focus: head frame).
+std::vector<Band> flag_bands(const rcss::SeeMsg& see, const geom::Vec2& focus);
 // gaussian_see: the log-likelihood of the see's flag distances for an observer at a point (our
 // frame) with head `head` and the focus point `focus` (head frame).
 LogLikelihood flag_log_likelihood(const rcss::SeeMsg& see, bool flip, double head, const geom::Vec2& focus,

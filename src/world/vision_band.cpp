@@ -60,18 +60,25 @@ Band invert_distance_focus(double printed, double q, const geom::Vec2& focus, do
   auto fd_max = [&](double d) { return (u * d - focus).norm() + d * spread; };
   auto obs_hi = [&](double d) { return 0.5 * (d + log_quantize(d, q)) + 0.5 * up * fd_max(d) + 1e-9; };
   auto obs_lo = [&](double d) { return 0.5 * (d + log_quantize(d, q)) - 0.5 * down * fd_max(d) - 1e-9; };
-  // Both bounds increase with d (slope at least 1/2 - q/4), so bisection finds the ends.
-  auto first_at_least = [&](auto f, double target) {
+  // Both bounds increase with d (slope at least 1/2 - q/4), so bisection finds the ends. 26
+  // halvings of the bracket leave it under 2e-6 m at 50 m (each costs a log and an exp; this
+  // was a sixth of a player's CPU with 60); the ends are widened by the last bracket so the band
+  // stays a superset.
+  constexpr int kHalvings = 26;
+  auto first_at_least = [&](auto f, double target, double* width) {
     double a = 0, b = 2 * printed + 10;
+    *width = 0.0;
     if (f(a) >= target) return a;
-    for (int i = 0; i < 60; ++i) {
+    for (int i = 0; i < kHalvings; ++i) {
       const double m = 0.5 * (a + b);
       (f(m) >= target ? b : a) = m;
     }
+    *width = b - a;
     return b;
   };
-  const double lo = printed < 0.05 ? 0.0 : first_at_least(obs_hi, printed - 0.05);
-  const double hi = first_at_least(obs_lo, printed + 0.05);
+  double w_lo = 0.0, w_hi = 0.0;
+  const double lo = printed < 0.05 ? 0.0 : std::max(0.0, first_at_least(obs_hi, printed - 0.05, &w_lo) - w_lo);
+  const double hi = first_at_least(obs_lo, printed + 0.05, &w_hi);
   return Band{lo, std::max(lo, hi)};
 }
 
