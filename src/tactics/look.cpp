@@ -40,7 +40,8 @@ std::vector<ViewTarget> view_targets(const world::WorldModel& wm, const LookNeed
     t.vel = ball.vel;
     t.sigma = ball.pos_sigma + 0.1 * ball.info_age();
     t.growth = kBallGrowth + kBallSpeedGrowth * ball.vel.norm() + (kickable_near ? kBallKickGrowth : 0.0);
-    t.contested = kickable_near;
+    // Not `contested`: keeping a ball at a player's feet in the cone (vp4-vp6) cost the head its
+    // looks at the others and went with 19.1 goals against over 14 matches (16.8 before).
     // Always the most needed; twice that within 20 m, where we may have to act on it.
     t.weight = 8.0 * (1.0 + gauss(geom::dist(ball.pos, me), 20.0));
     if (needs.goalie_guard) t.weight *= 3.0;
