@@ -21,11 +21,10 @@ std::vector<ViewTarget> view_targets(const world::WorldModel& wm, const LookNeed
   std::vector<ViewTarget> out;
   const Vec2 me = wm.self().pos;
   const auto& ball = wm.ball();
-  const bool ball_known = ball.known() && ball.info_age() <= 12;
+  const bool ball_known = ball_tracked(wm);
   const Vec2 bp = ball_known ? ball.pos : me;
   const Vec2 our_goal(-52.5, 0.0);
-  // Another player at the ball (we ourselves only count when an opponent is there too: our own
-  // kick we know of).
+  // Another player at the ball, who may kick it before we look again (our own kick we know of).
   bool kickable_near = false;
   for (const auto* list : {&wm.teammates(), &wm.opponents()})
     for (const auto& p : *list)
@@ -40,8 +39,9 @@ std::vector<ViewTarget> view_targets(const world::WorldModel& wm, const LookNeed
     t.vel = ball.vel;
     t.sigma = ball.pos_sigma + 0.1 * ball.info_age();
     t.growth = kBallGrowth + kBallSpeedGrowth * ball.vel.norm() + (kickable_near ? kBallKickGrowth : 0.0);
-    // Not `contested`: keeping a ball at a player's feet in the cone (vp4-vp6) cost the head its
-    // looks at the others and went with 19.1 goals against over 14 matches (16.8 before).
+    // Not `contested` (docs/perception.md): keeping a ball at a player's feet in the cone
+    // (vp4-vp6) cost the head its looks at the others and went with 19.1 goals against over 14
+    // matches (16.8 before).
     // Always the most needed; twice that within 20 m, where we may have to act on it.
     t.weight = 8.0 * (1.0 + gauss(geom::dist(ball.pos, me), 20.0));
     if (needs.goalie_guard) t.weight *= 3.0;

@@ -11,13 +11,20 @@
 
 namespace parallax::tactics {
 
+// Cycles without seeing or hearing of the ball after which it is lost: the view sweeps for it
+// instead of looking at its estimate.
+inline constexpr int kBallLostAfter = 12;
+inline bool ball_tracked(const world::WorldModel& wm) {
+  return wm.ball().known() && wm.ball().info_age() <= kBallLostAfter;
+}
+
 struct LookNeeds {
   int mark_opponent = -1;  // index into wm.opponents() of the opponent we mark (-1: none)
   bool we_attack = false;  // we have the ball or win it first
   bool goalie_guard = false;  // the goalie with the ball near our goal: the ball above all
 };
 
-// The weights (see look.cpp for the numbers and why).
+// The weights (see look.cpp for the numbers and why); the ball only while ball_tracked.
 std::vector<ViewTarget> view_targets(const world::WorldModel& wm, const LookNeeds& needs);
 
 }  // namespace parallax::tactics

@@ -379,7 +379,7 @@ std::vector<rcss::Command> TeamDecision::look_commands(const world::WorldModel& 
   double want = self.neck;
   rcss::ViewWidth width = wm.view_width();
   std::optional<FocusChoice> focus;
-  if (!(wm.ball().known() && wm.ball().info_age() <= 12)) {
+  if (!ball_tracked(wm)) {
     // The ball is lost: a wide view sweeping from one side to the other, a view per step.
     width = rcss::ViewWidth::kWide;
     want = self.neck + neck_scan_ * 90.0;

@@ -23,6 +23,17 @@ inline rcss::Message parse(const std::string& s) {
   return *r.message;
 }
 
+// The right goal line straight ahead (facing +x from inside the pitch), as a see prints it: lines
+// keep the quantisation in every mode and ignore the focus point.
+inline std::string goal_line_r(const geom::Vec2& me, double head) {
+  const double to_line = (52.5 - me.x()) / std::cos(head * geom::kDeg2Rad);
+  const double dist_line = world::printed_distance(to_line, to_line, 0.01);
+  const double ldir = std::rint(head > 0 ? -90 + head : 90 + head);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, " ((l r) %.1f %.0f)", dist_line, -ldir);
+  return buf;
+}
+
 // A see from (x, y) facing `head` degrees (server frame, left side), printed as the server would,
 // for the flags and one ball at `ball`; `focus` (server frame) is the v18 focus point, none for
 // the default at the observer.
@@ -49,13 +60,7 @@ inline std::string make_see(int t, const geom::Vec2& me, double head, const geom
   char buf[64];
   std::snprintf(buf, sizeof buf, " ((b) %.1f %.0f)", d, dir);
   if (with_ball) s += buf;
-  // The right goal line straight ahead (facing +x from inside the pitch).
-  const double to_line = (52.5 - me.x()) / std::cos(head * geom::kDeg2Rad);
-  const double dist_line = world::printed_distance(to_line, to_line, 0.01);
-  const double ldir = std::rint(head > 0 ? -90 + head : 90 + head);
-  std::snprintf(buf, sizeof buf, " ((l r) %.1f %.0f))", dist_line, -ldir);
-  s += buf;
-  return s;
+  return s + goal_line_r(me, head) + ")";
 }
 
 // rcssserver's gaussian_see distance (visualsenderplayer.cpp, GaussianObservation::calcDistImpl):
@@ -107,12 +112,7 @@ inline std::string make_gaussian_see(int t, const geom::Vec2& me, double head, c
     std::snprintf(buf, sizeof buf, " ((b) %g %.0f)", printed, dir_of(ball));
   }
   s += buf;
-  const double to_line = (52.5 - me.x()) / std::cos(head * geom::kDeg2Rad);
-  const double dist_line = world::printed_distance(to_line, to_line, 0.01);
-  const double ldir = std::rint(head > 0 ? -90 + head : 90 + head);
-  std::snprintf(buf, sizeof buf, " ((l r) %.1f %.0f))", dist_line, -ldir);
-  s += buf;
-  return s;
+  return s + goal_line_r(me, head) + ")";
 }
 
 inline constexpr const char* kSb =
