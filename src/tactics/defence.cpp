@@ -23,6 +23,11 @@ namespace {
 const Vec2 kOurGoal(-52.5, 0.0);
 // Marks and the line matter most near our goal: run at full effort within this distance.
 constexpr double kUrgentGoalDistance = 40.0;
+// The presser goes for the ball when he gets there at most this many cycles after the holder
+// (HELIOS base's chase rule allows 3).
+constexpr int kTakeBallMargin = 1;
+// A presser whose press lookahead is at most this is goal-side of the holder now: he engages.
+constexpr int kEngageCycles = 2;
 }  // namespace
 
 DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2& home, const Vec2& ball,
@@ -34,7 +39,11 @@ DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2
     t.pos = s.press_point;
     t.urgent = true;
     // When he gets to the ball hardly later than the holder, going for the ball is the press.
-    t.take_ball = my_ball_cycles >= 0 && my_ball_cycles <= s.their_cycles + 1;
+    t.take_ball = my_ball_cycles >= 0 && my_ball_cycles <= s.their_cycles + kTakeBallMargin;
+    // Already goal-side of him: at the ball, into tackle range, instead of waiting in front of a
+    // dribbler who then dribbles past or passes at leisure (matches: wingers ran 20 m along our
+    // box with a presser a few metres off, standing on his point).
+    if (!t.take_ball && s.press_cycles >= 0 && s.press_cycles <= kEngageCycles && s.holder) t.pos = *s.holder;
     return t;
   }
   if (s.they_win_ball && unum == s.cover) {

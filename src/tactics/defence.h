@@ -1,7 +1,8 @@
 // A field player without the ball when the opponents win it: the presser goes to the point
-// between the holder and our goal (close enough to force a kick) and takes the ball when he
-// can; the cover waits behind him; markers go to their marks (goal-side or on the pass lane);
-// the back four keep the defensive line; nobody but the goalie defends inside the goal area.
+// between the holder and our goal (close enough to force a kick), and once goal-side of him, or
+// when he can take the ball, goes at it; the cover waits behind him; markers go to their marks
+// (goal-side or on the pass lane); the back four keep the defensive line; nobody but the goalie
+// defends inside the goal area.
 #pragma once
 
 #include <optional>

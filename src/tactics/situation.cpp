@@ -22,6 +22,10 @@ constexpr int kPressKeepCycles = 2;
 constexpr double kDribbleSpeed = 0.7;   // m per cycle of an opponent dribbling at our goal
 constexpr double kRunSpeed = 1.0;       // m per cycle of ours running
 constexpr int kMaxPressLookahead = 30;
+// A holder moving this fast (m a cycle) dribbles where he is going, not at our goal.
+constexpr double kMovingHolder = 0.3;
+constexpr double kMaxRunAhead = 20.0;  // metres of such a run we look ahead
+constexpr double kGoalLine = 52.5, kTouchLine = 34.0;
 }  // namespace
 
 double defence_line(const Vec2& ball, double deepest_runner_x, double formation_line_x) {
@@ -33,10 +37,19 @@ double defence_line(const Vec2& ball, double deepest_runner_x, double formation_
   return std::clamp(line, -45.5, 0.0);
 }
 
-int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2* spot) {
+int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2* spot, const Vec2& run) {
   const Vec2 run_to = posts_bisector_point(holder);
-  const Vec2 dir = (run_to - holder).norm() > 0.1 ? Vec2((run_to - holder).normalized()) : Vec2(-1.0, 0.0);
-  const double run_len = std::max(0.0, geom::dist(holder, run_to) - 6.0);
+  Vec2 dir = (run_to - holder).norm() > 0.1 ? Vec2((run_to - holder).normalized()) : Vec2(-1.0, 0.0);
+  double run_len = std::max(0.0, geom::dist(holder, run_to) - 6.0);
+  if (run.norm() >= kMovingHolder) {
+    dir = run.normalized();
+    run_len = kMaxRunAhead;
+    // Not beyond the touch lines or our goal line.
+    if (dir.x() < -1e-9) run_len = std::min(run_len, (holder.x() + kGoalLine) / -dir.x());
+    if (dir.y() < -1e-9) run_len = std::min(run_len, (holder.y() + kTouchLine) / -dir.y());
+    if (dir.y() > 1e-9) run_len = std::min(run_len, (kTouchLine - holder.y()) / dir.y());
+    run_len = std::max(0.0, run_len);
+  }
   Vec2 p = holder;
   int k = 0;
   for (; k <= kMaxPressLookahead; ++k) {
@@ -49,7 +62,7 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
 }
 
 PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles,
-                     const PressPlan& previous) {
+                     const PressPlan& previous, const Vec2& run) {
   struct Cand {
     int k, unum;
     Vec2 spot;
@@ -57,7 +70,7 @@ PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& 
   std::vector<Cand> c;
   for (const auto& [unum, pos] : ours) {
     Cand x{0, unum, holder};
-    x.k = press_lookahead(pos, holder, their_cycles, &x.spot);
+    x.k = press_lookahead(pos, holder, their_cycles, &x.spot, run);
     c.push_back(x);
   }
   // Each task goes to the fastest, last cycle's holder of the task ranking as if a little faster.
@@ -74,6 +87,7 @@ PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& 
   PressPlan plan;
   if (const Cand* p = pick(previous.presser, -1)) {
     plan.presser = p->unum;
+    plan.press_cycles = p->k;
     plan.press_point = p->spot;
     plan.cover_point = blocking_point(plan.press_point, kOurGoal, kCoverDistance - kPressDistance);
     if (const Cand* q = pick(previous.cover, p->unum)) plan.cover = q->unum;
@@ -134,8 +148,12 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
     }
     PressPlan before;
     if (previous) before.presser = previous->presser, before.cover = previous->cover;
-    const PressPlan plan = plan_press(field_players, at, s.their_cycles, before);
+    const Vec2 run = s.holder_index >= 0 && wm.opponents()[static_cast<std::size_t>(s.holder_index)].age <= 3
+                         ? Vec2(wm.opponents()[static_cast<std::size_t>(s.holder_index)].vel)
+                         : Vec2::Zero();
+    const PressPlan plan = plan_press(field_players, at, s.their_cycles, before, run);
     s.presser = plan.presser;
+    s.press_cycles = plan.press_cycles;
     s.press_point = plan.press_point;
     s.cover = plan.cover;
     s.cover_point = plan.cover_point;

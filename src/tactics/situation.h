@@ -30,6 +30,7 @@ struct Situation {
   Vec2 press_point = Vec2::Zero();
   Vec2 cover_point = Vec2::Zero();
   int presser = 0;  // our unum who presses the holder (0: nobody)
+  int press_cycles = -1;  // the presser's lookahead (press_lookahead): 0-2 when he is goal-side now
   int cover = 0;    // our unum who covers behind the presser
 
   std::vector<Assignment> marks;  // who of ours marks whom
@@ -51,14 +52,18 @@ double offside_line(double ball_x, std::vector<double> opponent_xs);
 
 struct PressPlan {
   int presser = 0, cover = 0;
+  int press_cycles = -1;  // the presser's lookahead
   Vec2 press_point = Vec2::Zero(), cover_point = Vec2::Zero();
 };
 
-// The holder, with the ball at `holder` in `their_cycles`, is assumed to dribble at our goal (at
-// 0.7 m a cycle, along the post bisector, stopping 6 m short). For a player at `from`: the first
-// cycle k of that run at which he can stand a step goal-side of the holder before him, and that
-// spot. He goes there to stand in front of the dribble instead of chasing it.
-int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2* spot);
+// The holder, with the ball at `holder` in `their_cycles`, is assumed to dribble at 0.7 m a cycle:
+// along `run` when he is moving (his velocity, at least 0.3 m a cycle; HELIOS's wingers run down
+// the touch line, not at goal), else at our goal along the post bisector, stopping 6 m short of
+// it. For a player at `from`: the first cycle k of that run at which he can stand a step
+// goal-side of the holder before him, and that spot. He goes there to stand in front of the
+// dribble instead of chasing it.
+int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2* spot,
+                    const Vec2& run = Vec2::Zero());
 
 // Who presses (the smallest lookahead, ties to the lower number, so every teammate computing it
 // from the same positions picks the same player) and who covers (the next), with their points:
@@ -67,7 +72,7 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
 // faster by more than kPressKeepCycles (the tasks had flipped between two players every few
 // cycles, and each flip cost a turn).
 PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles,
-                     const PressPlan& previous = {});
+                     const PressPlan& previous = {}, const Vec2& run = Vec2::Zero());
 
 // The assignment for this cycle from the world model's picture.
 const Assignment* my_mark(const Situation& s, int unum);

@@ -52,6 +52,31 @@ TEST(PressPlan, LastCyclesPresserKeepsTheTaskUnlessClearlySlower) {
   EXPECT_NE(plan_press(ours, holder, 2, before).presser, 2);
 }
 
+TEST(PressPlan, AMovingHolderIsMetOnHisOwnRun) {
+  // A winger running down the touch line (0.8 m a cycle along -x at y = -25), not at our goal.
+  const Vec2 holder(-20.0, -25.0), run(-0.8, 0.0);
+  const Vec2 on_his_run(-32.0, -25.0);  // a defender 12 m ahead of him on that line
+  Vec2 spot_run, spot_goal;
+  const int k_run = press_lookahead(on_his_run, holder, 0, &spot_run, run);
+  const int k_goal = press_lookahead(on_his_run, holder, 0, &spot_goal);
+  // Head-on they meet after about 12 m / 1.7 m a cycle; a run at goal (along the post bisector)
+  // would take the holder away from him, and the meeting later.
+  EXPECT_LE(k_run, 9);
+  EXPECT_GT(k_goal, k_run);
+  EXPECT_NEAR(spot_run.y(), -25.0, 1.0);
+  EXPECT_GT(spot_goal.y(), -22.0);
+  EXPECT_LT(spot_run.x(), holder.x());
+  EXPECT_GT(spot_run.x(), on_his_run.x());  // he runs to meet him, not to wait deep
+  // The run is cut at our goal line.
+  Vec2 deep;
+  press_lookahead(Vec2(20.0, -25.0), Vec2(-50.0, -25.0), 0, &deep, run);
+  EXPECT_GE(deep.x(), -52.5);
+  // Slower than 0.3 m a cycle he is taken to dribble at our goal as before.
+  Vec2 slow;
+  EXPECT_EQ(press_lookahead(on_his_run, holder, 0, &slow, Vec2(-0.2, 0.2)), k_goal);
+  EXPECT_EQ(slow, spot_goal);
+}
+
 TEST(DefenceLine, DropsWithTheBallAndForRunnersButNotIntoTheGoalArea) {
   const double far_ball = defence_line(Vec2(20.0, 0.0), 52.5, -20.0);
   const double near_ball = defence_line(Vec2(-30.0, 0.0), 52.5, -20.0);
@@ -90,6 +115,12 @@ TEST(DefenceTarget, EachTaskItsPlace) {
   const DefenceTarget mark = defence_target(s, 2, Role::kDefender, Vec2(-40, -5), holder, 9);
   EXPECT_EQ(mark.task, DefenceTask::kMark);
   EXPECT_FALSE(in_our_goal_area(mark.pos, 0.0));  // nobody but the goalie defends in there
+  // Goal-side of him already (a lookahead of 2 or less): the presser goes at the ball.
+  Situation near = s;
+  near.press_cycles = 2;
+  EXPECT_EQ(defence_target(near, 3, Role::kDefender, Vec2(-35, 5), holder, 6).pos, holder);
+  near.press_cycles = 3;
+  EXPECT_EQ(defence_target(near, 3, Role::kDefender, Vec2(-35, 5), holder, 6).pos, s.press_point);
   const DefenceTarget line = defence_target(s, 4, Role::kDefender, Vec2(-30, -15), holder, 9);
   EXPECT_EQ(line.task, DefenceTask::kLine);
   EXPECT_DOUBLE_EQ(line.pos.x(), -38.0);
