@@ -443,8 +443,38 @@ class Analyser {
     }
   }
 
+  // The defending measures (TeamStats::unpressed, free_attackers) of one play-on show.
+  void count_defending(const RcgShow& s) {
+    const Vec2 b = s.ball.pos;
+    const RcgPlayer* nearest = nullptr;
+    for (const RcgPlayer& p : s.players)
+      if (p.enabled() && (!nearest || geom::dist(p.pos, b) < geom::dist(nearest->pos, b))) nearest = &p;
+    if (!nearest) return;
+    auto field_players_within = [&](char side, const Vec2& at, double r) {
+      for (const RcgPlayer& p : s.players)
+        if (p.enabled() && p.side == side && !p.has(sb::kGoalie) && geom::dist(p.pos, at) < r) return true;
+      return false;
+    };
+    const char att = nearest->side, def = att == 'l' ? 'r' : 'l';
+    TeamStats& d = out_.team(def);
+    const Vec2 goal(def == 'l' ? -kPitchHalfLength : kPitchHalfLength, 0.0);
+    const bool own_half = def == 'l' ? b.x() < 0.0 : b.x() > 0.0;
+    if (own_half && geom::dist(nearest->pos, b) < kHolderRadius) {
+      ++d.holder_cycles;
+      if (!field_players_within(def, b, kPressRadius)) ++d.unpressed_cycles;
+    }
+    if (geom::dist(b, goal) >= kDangerBall) return;
+    for (const RcgPlayer& p : s.players) {
+      if (!p.enabled() || p.side != att || &p == nearest || p.has(sb::kGoalie)) continue;
+      if (geom::dist(p.pos, goal) >= kDangerZone) continue;
+      ++d.attacker_cycles;
+      if (!field_players_within(def, p.pos, kMarkRadius)) ++d.free_attacker_cycles;
+    }
+  }
+
   void count_play_on(const RcgShow& s) {
     ++out_.play_on_cycles;
+    count_defending(s);
     const Vec2 b = s.ball.pos;
     const int cell = heat_cell(b);
     ++out_.heat_all[static_cast<std::size_t>(cell)];
@@ -483,6 +513,8 @@ class Analyser {
       team.territory = side == 'l' ? std::array<double, 3>{thirds_[0] / po, thirds_[1] / po, thirds_[2] / po}
                                    : std::array<double, 3>{thirds_[2] / po, thirds_[1] / po, thirds_[0] / po};
       team.pass_length_mean = team.passes_completed > 0 ? completed_length_[k] / team.passes_completed : 0.0;
+      team.unpressed = team.holder_cycles > 0 ? double(team.unpressed_cycles) / team.holder_cycles : 0.0;
+      team.free_attackers = team.attacker_cycles > 0 ? double(team.free_attacker_cycles) / team.attacker_cycles : 0.0;
     }
     if (!log_.shows.empty()) {
       for (const auto& p : log_.shows.back().players) {

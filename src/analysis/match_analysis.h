@@ -34,6 +34,9 @@ constexpr double kDribbleLength = 3.0;    // m the ball moves over a dribble's k
 constexpr double kShotWideMargin = 2.0;   // m beyond a post still counted as a shot (off target)
 constexpr double kGoalHalfWidth = 7.01;   // the posts (server goal_width / 2)
 constexpr int kHeatBinsX = 42, kHeatBinsY = 28;  // 2.5 m cells over 105 x 68 m
+// The defending measures of TeamStats (unpressed, free_attackers).
+constexpr double kHolderRadius = 1.2, kPressRadius = 5.0;
+constexpr double kDangerBall = 30.0, kDangerZone = 20.0, kMarkRadius = 3.0;
 
 enum class TouchKind { kKick, kTackle, kCatch };
 const char* to_string(TouchKind k);
@@ -127,6 +130,15 @@ struct TeamStats {
       red_cards = 0;
   int set_play_timeouts = 0;  // the side's restarts not taken in time (followed by drop_ball)
   int catches = 0;
+  // Defending, over play-on cycles (each side's own half and goal, x in the show's frame):
+  // - unpressed: the share of the cycles an opponent has the ball (within kHolderRadius of it) in
+  //   the side's own half with none of the side's field players within kPressRadius of the ball;
+  // - free_attackers: with the ball within kDangerBall of the side's goal centre and an opponent
+  //   nearest it, the opponents' field players (not that nearest one) within kDangerZone of the
+  //   goal centre; the share of them with none of the side's field players within kMarkRadius.
+  int holder_cycles = 0, unpressed_cycles = 0;
+  int attacker_cycles = 0, free_attacker_cycles = 0;
+  double unpressed = 0.0, free_attackers = 0.0;
   std::map<std::string, int> set_plays;  // restarts awarded to the side, by kind
   std::array<PlayerStats, 11> players{};
   std::vector<GoalDetail> goals_detail;

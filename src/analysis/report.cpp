@@ -89,6 +89,12 @@ json team_json(const TeamStats& t) {
   j["catch_faults"] = t.catch_faults;
   j["set_play_timeouts"] = t.set_play_timeouts;
   j["catches"] = t.catches;
+  j["unpressed"] = t.unpressed;
+  j["free_attackers"] = t.free_attackers;
+  j["holder_cycles"] = t.holder_cycles;
+  j["unpressed_cycles"] = t.unpressed_cycles;
+  j["attacker_cycles"] = t.attacker_cycles;
+  j["free_attacker_cycles"] = t.free_attacker_cycles;
   j["yellow_cards"] = t.yellow_cards;
   j["red_cards"] = t.red_cards;
   j["set_plays"] = t.set_plays;
@@ -206,15 +212,17 @@ void print_report(std::ostream& out, const std::vector<MatchAnalysis>& matches, 
   out << "\nmeans over " << matches.size() << " match(es), 95 % interval (Student t):\n";
   const char* fields[] = {"goals", "goals_against", "possession", "pass_completion", "passes_attempted",
                           "shots", "shots_on_target", "shots_against", "penalty_area_entries",
-                          "dribbles", "tackles_won", "offsides", "territory_attacking"};
+                          "dribbles", "tackles_won", "offsides", "territory_attacking", "unpressed",
+                          "free_attackers"};
   for (auto it = rep["aggregate"].begin(); it != rep["aggregate"].end(); ++it) {
     if (!focus.empty() && it.key() != focus && it.key() != "opponents") continue;
     out << "  " << it.key() << ":";
     for (const char* f : fields) {
       if (!it.value().contains(f)) continue;
       const json& v = it.value()[f];
-      const double scale = std::string(f) == "possession" || std::string(f) == "pass_completion" ||
-                                   std::string(f) == "territory_attacking"
+      const std::string name = f;
+      const double scale = name == "possession" || name == "pass_completion" || name == "territory_attacking" ||
+                                   name == "unpressed" || name == "free_attackers"
                                ? 100.0
                                : 1.0;
       if (v["ci95"].is_null())

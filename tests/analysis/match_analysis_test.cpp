@@ -320,6 +320,37 @@ TEST(MatchAnalysis, RestartNotTakenInTimeIsATimeOut) {
   EXPECT_EQ(m.left.set_play_timeouts, 0);
 }
 
+TEST(MatchAnalysis, HoldersUnpressedAndFreeAttackersNearOurGoal) {
+  LogBuilder b;
+  b.place_ball(Vec2(-30.0, 10.0));
+  b.put('r', 9, Vec2(-30.5, 10.0));  // on the ball in the left's half, nobody of the left near
+  b.put('r', 10, Vec2(-40.0, 0.0));  // 12.5 m from the left's goal, marked by left 2
+  b.put('r', 11, Vec2(-38.0, -8.0)); // 16.6 m, free
+  b.put('r', 7, Vec2(-20.0, 20.0));  // 38 m out: not counted
+  b.put('l', 2, Vec2(-41.0, 1.0));
+  b.step(4);
+  b.put('l', 5, Vec2(-27.0, 10.0));  // now pressed (3 m), and 11 marked too
+  b.put('l', 6, Vec2(-37.0, -7.0));
+  b.step(4);
+  const MatchAnalysis m = b.analyse_it("defending");
+  EXPECT_EQ(m.left.holder_cycles, 8);
+  EXPECT_EQ(m.left.unpressed_cycles, 4);
+  EXPECT_DOUBLE_EQ(m.left.unpressed, 0.5);
+  EXPECT_EQ(m.left.attacker_cycles, 16);  // 10 and 11, 8 cycles
+  EXPECT_EQ(m.left.free_attacker_cycles, 4);
+  EXPECT_DOUBLE_EQ(m.left.free_attackers, 0.25);
+  EXPECT_EQ(m.right.holder_cycles, 0);  // the left never had the ball
+  // A ball 30 m or more from the goal: no attackers counted.
+  LogBuilder far;
+  far.place_ball(Vec2(-15.0, 10.0));
+  far.put('r', 9, Vec2(-15.5, 10.0));
+  far.put('r', 10, Vec2(-40.0, 0.0));
+  far.step(3);
+  const MatchAnalysis f = far.analyse_it("defending_far");
+  EXPECT_EQ(f.left.attacker_cycles, 0);
+  EXPECT_EQ(f.left.holder_cycles, 3);
+}
+
 TEST(MatchAnalysis, TacklesWonAndLost) {
   LogBuilder b;
   b.step(2);
