@@ -4,7 +4,9 @@
 //   normal:   each role has a home spot for the ball at the centre and follows the ball's x and
 //             y by its own fractions, within the x range of its role; field players keep out
 //             of the goal area.
-//   defense:  the same 3 m deeper (forwards 6 m), and 15 % closer to the ball's side.
+//   defense:  the same 3 m deeper (forwards 6 m), and 15 % closer to the ball's side; defenders
+//             and midfielders goal-side of the ball (goal_side, 2 m more than in normal).
+//   normal:   also goal-side of the ball (goal_side).
 //   offense:  3 m further up (defenders 2 m), the forwards and the full-backs 8 % wider.
 //   set plays: ours like offense (kick-ins and corners bring a midfielder nearer the ball);
 //             theirs like defense (the decision keeps 9.15 m from the ball).
@@ -59,6 +61,23 @@ Vec2 normal_spot(const RoleRule& r, const Vec2& ball) {
   return p;
 }
 
+// Defenders and midfielders stay goal-side of the ball: x <= ball.x - gap, the gap by role (centre
+// backs 5 m, full-backs 3, the defensive half 2, the central halves 0) plus `extra`, but not
+// deeper than the role's floor (the back four the goal area's front, -46; the defensive half
+// -44, the penalty spot's line; the central halves -41). The linear follow alone left the centre
+// backs upfield of any ball deeper than x = -34.5 (-19 + 0.45 x = x), and the midfield 10 m
+// upfield of a ball at our box: in matches HELIOS's wingers ran down to our goal line with all
+// ten of ours behind the ball.
+double goal_side(const RoleRule& r, double x, double ball_x, double extra) {
+  if (r.type != Role::kDefender && r.type != Role::kMidfielder) return x;
+  const bool centre_back = r.name == std::string("CenterBack");
+  const bool side_back = r.name == std::string("SideBack");
+  const bool holding = r.name == std::string("DefensiveHalf");
+  const double gap = (centre_back ? 5.0 : side_back ? 3.0 : holding ? 2.0 : 0.0) + extra;
+  const double floor = r.type == Role::kDefender ? -46.0 : holding ? -44.0 : -41.0;
+  return std::min(x, std::max(floor, ball_x - gap));
+}
+
 Vec2 spot(Shape s, int unum, const Vec2& ball) {
   const RoleRule& r = kRoles[unum - 1];
   Vec2 p = normal_spot(r, ball);
@@ -69,6 +88,10 @@ Vec2 spot(Shape s, int unum, const Vec2& ball) {
     case Shape::kSetPlayTheirs:
       p.x() -= r.type == Role::kForward ? 6.0 : 3.0;
       p.y() += 0.15 * (ball.y() - p.y());
+      p.x() = goal_side(r, p.x(), ball.x(), 2.0);
+      break;
+    case Shape::kNormal:
+      p.x() = goal_side(r, p.x(), ball.x(), 0.0);
       break;
     case Shape::kOffense:
     case Shape::kSetPlayOurs:
@@ -117,7 +140,7 @@ FormationData builtin_formation_data(Shape s) {
     fixed([](int u) { return kGoalKickTheirs[u - 1]; });
     return f;
   }
-  const double xs[] = {-54.5, -45.0, -36.0, -25.0, -12.0, 0.0, 12.0, 25.0, 36.0, 45.0, 54.5};
+  const double xs[] = {-54.5, -45.0, -40.5, -36.0, -30.0, -25.0, -18.0, -12.0, 0.0, 12.0, 25.0, 36.0, 45.0, 54.5};
   const double ys[] = {-36.0, -24.0, -12.0, 0.0, 12.0, 24.0, 36.0};
   for (double x : xs)
     for (double y : ys) {

@@ -101,6 +101,30 @@ TEST(Formation, PositionsFollowTheBallAndKeepOutOfTheGoalArea) {
   EXPECT_GT(set.get(Shape::kOffense).position(9, {0, 0}).x(), f.position(9, {0, 0}).x());
 }
 
+TEST(Formation, DefendersAndMidfieldersStayGoalSideOfTheBallInOurHalf) {
+  // The shipped defense formation (the files the players read), for balls all over our half:
+  // the back four at least 3 m nearer our goal line than the ball (or at the goal area's front),
+  // the midfield not upfield of it, down to the box (within 1 m: the samples are interpolated).
+  std::string error;
+  const auto set = FormationSet::load_dir(kShipped, error);
+  ASSERT_TRUE(set.has_value()) << error;
+  const Formation& f = set->get(Shape::kDefense);
+  for (double bx = -50.0; bx <= -5.0; bx += 2.5)
+    for (double by = -32.0; by <= 32.0; by += 4.0) {
+      const Vec2 ball(bx, by);
+      for (int u = 2; u <= 8; ++u) {
+        const Vec2 p = f.position(u, ball);
+        const bool defender = u <= 5;
+        const double floor = defender ? -46.0 : u == 6 ? -44.0 : -41.0;
+        const double want = std::max(floor, bx - (defender ? 3.0 : 0.0));
+        EXPECT_LE(p.x(), want + 1.0) << "player " << u << " ball (" << bx << ", " << by << ")";
+      }
+    }
+  // A ball at our box's corner: the centre backs in the box, not out at its edge.
+  EXPECT_LT(f.position(2, {-45.0, 25.0}).x(), -44.0);
+  EXPECT_LT(f.position(3, {-45.0, 25.0}).x(), -44.0);
+}
+
 TEST(Formation, KickOffPositionsAreLegal) {
   const FormationSet set = FormationSet::builtin();
   for (int u = 1; u <= 11; ++u)
