@@ -308,7 +308,8 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
         defence_target(s, g.unum(), formations_.role(g.unum()), target, ball, my_cycles);
     // The log names each change of task (and of the opponent marked), for the match's review.
     const Assignment* mark = d.task == DefenceTask::kMark ? my_mark(s, g.unum()) : nullptr;
-    const int marked = mark ? (mark->opponent_unum > 0 ? mark->opponent_unum : 99) : 0;
+    // For a mark the opponent's number (99 unknown); for the cover, the presser he covers.
+    const int marked = mark ? (mark->opponent_unum > 0 ? mark->opponent_unum : 99) : d.task == DefenceTask::kCover ? s.presser : 0;
     if (d.task != last_defence_task_ || marked != last_marked_) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "defence time %d %s %d at (%.1f %.1f) ball (%.1f %.1f)", g.time(), to_string(d.task),
