@@ -20,6 +20,7 @@ constexpr double kForwardsMarkX = -15.0;
 // Cycles of lookahead last cycle's presser and cover are given to keep their tasks.
 constexpr int kPressKeepCycles = 2;
 constexpr double kDribbleSpeed = 0.7;   // m per cycle of an opponent dribbling at our goal
+constexpr double kMaxDribbleSpeed = 1.0;  // the fastest dribble we plan for
 constexpr double kRunSpeed = 1.0;       // m per cycle of ours running
 constexpr int kMaxPressLookahead = 30;
 // A holder moving this fast (m a cycle) dribbles where he is going, not at our goal.
@@ -41,8 +42,12 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
   const Vec2 run_to = posts_bisector_point(holder);
   Vec2 dir = (run_to - holder).norm() > 0.1 ? Vec2((run_to - holder).normalized()) : Vec2(-1.0, 0.0);
   double run_len = std::max(0.0, geom::dist(holder, run_to) - 6.0);
+  double speed = kDribbleSpeed;
   if (run.norm() >= kMovingHolder) {
     dir = run.normalized();
+    // At his own pace: HELIOS's wingers dribble at 0.8-0.9 m a cycle, and a presser planned
+    // for 0.7 ran beside the dribbler down the touch line without ever getting in front.
+    speed = std::clamp(run.norm(), kDribbleSpeed, kMaxDribbleSpeed);
     run_len = kMaxRunAhead;
     // Not beyond the touch lines or our goal line.
     if (dir.x() < -1e-9) run_len = std::min(run_len, (holder.x() + kGoalLine) / -dir.x());
@@ -53,7 +58,7 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
   Vec2 p = holder;
   int k = 0;
   for (; k <= kMaxPressLookahead; ++k) {
-    p = blocking_point(holder + dir * std::min(run_len, kDribbleSpeed * k), kOurGoal, kPressDistance);
+    p = blocking_point(holder + dir * std::min(run_len, speed * k), kOurGoal, kPressDistance);
     // One cycle to turn, then about a metre a cycle.
     if (geom::dist(from, p) / kRunSpeed + 1.0 <= their_cycles + k) break;
   }

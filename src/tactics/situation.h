@@ -56,10 +56,10 @@ struct PressPlan {
   Vec2 press_point = Vec2::Zero(), cover_point = Vec2::Zero();
 };
 
-// The holder, with the ball at `holder` in `their_cycles`, is assumed to dribble at 0.7 m a cycle:
-// along `run` when he is moving (his velocity, at least 0.3 m a cycle; HELIOS's wingers run down
-// the touch line, not at goal), else at our goal along the post bisector, stopping 6 m short of
-// it. For a player at `from`: the first cycle k of that run at which he can stand a step
+// The holder, with the ball at `holder` in `their_cycles`, is assumed to dribble: along `run` at
+// its speed (0.7 to 1.0 m a cycle) when he is moving (his velocity, at least 0.3 m a cycle;
+// HELIOS's wingers run down the touch line, not at goal), else at 0.7 m a cycle at our goal along
+// the post bisector, stopping 6 m short of it. For a player at `from`: the first cycle k of that run at which he can stand a step
 // goal-side of the holder before him, and that spot. He goes there to stand in front of the
 // dribble instead of chasing it.
 int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2* spot,

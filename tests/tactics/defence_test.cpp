@@ -67,6 +67,10 @@ TEST(PressPlan, AMovingHolderIsMetOnHisOwnRun) {
   EXPECT_GT(spot_goal.y(), -22.0);
   EXPECT_LT(spot_run.x(), holder.x());
   EXPECT_GT(spot_run.x(), on_his_run.x());  // he runs to meet him, not to wait deep
+  // At his own pace: from 2 m behind him a fast dribbler is caught later than a slow one.
+  const Vec2 behind(-18.0, -23.0);
+  EXPECT_GT(press_lookahead(behind, holder, 0, nullptr, Vec2(-1.0, 0.0)),
+            press_lookahead(behind, holder, 0, nullptr, Vec2(-0.75, 0.0)) + 3);
   // The run is cut at our goal line.
   Vec2 deep;
   press_lookahead(Vec2(20.0, -25.0), Vec2(-50.0, -25.0), 0, &deep, run);
