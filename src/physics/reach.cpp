@@ -86,11 +86,17 @@ ReachPlan simulate_reach(const ServerParams& sp, const PlayerType& type, const P
 
 ReachPlan plan_reach(const ServerParams& sp, const PlayerType& type, const PlayerState& s,
                      const Vec2& target, const ReachOptions& opt) {
-  ReachPlan best;
+  ReachPlan best, best_dash;
   for (ReachMode m : {ReachMode::kTurnThenDash, ReachMode::kOmniDash, ReachMode::kAuto}) {
     const ReachPlan p = simulate_reach(sp, type, s, target, m, opt);
     if (p.cycles >= 0 && (best.cycles < 0 || p.cycles < best.cycles)) best = p;
+    if (p.cycles >= 0 && p.first.action == BodyAction::kDash && (best_dash.cycles < 0 || p.cycles < best_dash.cycles))
+      best_dash = p;
   }
+  // A turn pays only if the target stays put (ReachOptions::turn_slack).
+  if (opt.turn_slack > 0 && best.cycles > 0 && best.first.action == BodyAction::kTurn && best_dash.cycles >= 0 &&
+      best_dash.cycles <= best.cycles + opt.turn_slack)
+    return best_dash;
   return best;
 }
 

@@ -18,6 +18,10 @@ struct ReachOptions {
   double tolerance = 0.5;     // done when this close to the target
   double max_power = 100.0;   // dash power ceiling (stamina policy chooses it)
   int max_cycles = 60;
+  // plan_reach: cycles a plan that dashes now may lose to one that turns first and still be
+  // chosen. A turn pays only if the target stays put; targets that move every cycle (a defence's)
+  // had players turning again each cycle (five times HELIOS's turns of 5-60 degrees while running).
+  int turn_slack = 0;
 };
 
 // This cycle's command under a mode. Dashes are powered to land on the target, not past it.
@@ -35,7 +39,9 @@ struct ReachPlan {
 // Cycles for one mode: first cycle after which the player is within the tolerance.
 ReachPlan simulate_reach(const ServerParams& sp, const PlayerType& type, const PlayerState& s,
                          const Vec2& target, ReachMode mode, const ReachOptions& opt);
-// The fastest of the modes (in enum order on ties). Re-planning every cycle may switch modes, so
+// The fastest of the modes (in enum order on ties), except that with opt.turn_slack > 0 a plan
+// whose first command is a dash is preferred to a faster one that turns first when it takes at
+// most turn_slack cycles more. Re-planning every cycle may switch modes, so
 // its `cycles` can exceed what replanned execution takes; replanned_reach_cycles() is exact.
 ReachPlan plan_reach(const ServerParams& sp, const PlayerType& type, const PlayerState& s,
                      const Vec2& target, const ReachOptions& opt);

@@ -21,6 +21,7 @@ std::optional<rcss::Command> go_to_point(const SkillContext& ctx, const Vec2& ta
   ReachOptions opt;
   opt.tolerance = tolerance;
   opt.max_power = max_power;
+  opt.turn_slack = kGoToTurnSlack;
   const ReachPlan p = plan_reach(ctx.sp, ctx.type, ctx.self, target, opt);
   if (p.cycles == 0) return std::nullopt;
   // Out of range: still head there the forward way.
@@ -34,6 +35,7 @@ int go_to_point_cycles(const SkillContext& ctx, const Vec2& target, double toler
   ReachOptions opt;
   opt.tolerance = tolerance;
   opt.max_power = max_power;
+  opt.turn_slack = kGoToTurnSlack;
   return replanned_reach_cycles(ctx.sp, ctx.type, ctx.self, target, opt);
 }
 

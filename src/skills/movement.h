@@ -9,6 +9,10 @@
 
 namespace parallax::skills {
 
+// A plan that dashes now is chosen over one that turns first when at most this many cycles
+// slower (physics::ReachOptions::turn_slack): the points players go to move as they go.
+constexpr int kGoToTurnSlack = 1;
+
 // Body command that moves towards `target`; nullopt when already within `tolerance`.
 // `max_power` caps the dash (see sustainable_dash_power).
 std::optional<rcss::Command> go_to_point(const SkillContext& ctx, const Vec2& target,

@@ -100,6 +100,28 @@ TEST(GoToPoint, SideStepUsesOmniDashInsteadOfTurning) {
   EXPECT_EQ(go_to_point_cycles(sim.ctx(), target, 0.3), 1);  // a turn first would need 2
 }
 
+TEST(GoToPoint, RunningPlayerCorrectsCourseByDashDirectionNotATurn) {
+  // Running along +x at full speed, the target 12 m ahead and 1.5 m to the side (about 7 degrees):
+  // the fastest plan for a target that stays put turns first; go_to_point dashes, since the target
+  // of a moving play moves as he goes and a turn there had been repeated every cycle.
+  Sim sim;
+  sim.self.body = 0.0;
+  sim.self.vel = Vec2(0.95, 0.0);
+  const Vec2 target(12.0, 1.5);
+  physics::ReachOptions strict;
+  strict.tolerance = 0.5;
+  const auto fastest = physics::plan_reach(sim.sp, sim.type, sim.self, target, strict);
+  ASSERT_GT(fastest.cycles, 0);
+  EXPECT_EQ(fastest.first.action, physics::BodyAction::kTurn);
+  const auto c = go_to_point(sim.ctx(), target, 0.5);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->kind, rcss::CommandKind::kDash);
+  // At most kGoToTurnSlack cycles slower than the turning plan, and exactly as predicted.
+  const int predicted = go_to_point_cycles(sim.ctx(), target, 0.5);
+  EXPECT_LE(predicted, fastest.cycles + kGoToTurnSlack);
+  EXPECT_EQ(run_go_to(sim, target, 0.5), predicted);
+}
+
 TEST(Stop, OneDashCancelsAModerateVelocity) {
   Sim sim;
   sim.self.vel = Vec2(0.3, 0.1);
