@@ -90,7 +90,10 @@ ReachPlan plan_reach(const ServerParams& sp, const PlayerType& type, const Playe
   for (ReachMode m : {ReachMode::kTurnThenDash, ReachMode::kOmniDash, ReachMode::kAuto}) {
     const ReachPlan p = simulate_reach(sp, type, s, target, m, opt);
     if (p.cycles >= 0 && (best.cycles < 0 || p.cycles < best.cycles)) best = p;
-    if (p.cycles >= 0 && p.first.action == BodyAction::kDash && (best_dash.cycles < 0 || p.cycles < best_dash.cycles))
+    // Course corrections only: a side-step kept up while its target moves along stays at the
+    // side-dash rate (a marker next to a runner), where one turn would have let him run.
+    if (p.cycles >= 0 && p.first.action == BodyAction::kDash && std::fabs(p.first.dir) <= opt.turn_slack_max_dir &&
+        (best_dash.cycles < 0 || p.cycles < best_dash.cycles))
       best_dash = p;
   }
   // A turn pays only if the target stays put (ReachOptions::turn_slack).

@@ -22,6 +22,7 @@ struct ReachOptions {
   // chosen. A turn pays only if the target stays put; targets that move every cycle (a defence's)
   // had players turning again each cycle (five times HELIOS's turns of 5-60 degrees while running).
   int turn_slack = 0;
+  double turn_slack_max_dir = 30.0;  // ... and whose dash is at most this far off the body's line
 };
 
 // This cycle's command under a mode. Dashes are powered to land on the target, not past it.
@@ -40,8 +41,8 @@ struct ReachPlan {
 ReachPlan simulate_reach(const ServerParams& sp, const PlayerType& type, const PlayerState& s,
                          const Vec2& target, ReachMode mode, const ReachOptions& opt);
 // The fastest of the modes (in enum order on ties), except that with opt.turn_slack > 0 a plan
-// whose first command is a dash is preferred to a faster one that turns first when it takes at
-// most turn_slack cycles more. Re-planning every cycle may switch modes, so
+// whose first command is a dash within turn_slack_max_dir of the body's line is preferred to a
+// faster one that turns first when it takes at most turn_slack cycles more. Re-planning every cycle may switch modes, so
 // its `cycles` can exceed what replanned execution takes; replanned_reach_cycles() is exact.
 ReachPlan plan_reach(const ServerParams& sp, const PlayerType& type, const PlayerState& s,
                      const Vec2& target, const ReachOptions& opt);

@@ -122,6 +122,25 @@ TEST(GoToPoint, RunningPlayerCorrectsCourseByDashDirectionNotATurn) {
   EXPECT_EQ(run_go_to(sim, target, 0.5), predicted);
 }
 
+TEST(GoToPoint, NoSideStepForAFewMetresWhereATurnIsFaster) {
+  // At rest, the target 4 m straight to his right: turning first is the fastest plan; the slack
+  // is for course corrections, not for side-stepping at the side-dash rate.
+  Sim sim;
+  sim.self.body = 0.0;
+  const Vec2 target(0.0, 4.0);
+  physics::ReachOptions strict;
+  strict.tolerance = 0.5;
+  const auto fastest = physics::plan_reach(sim.sp, sim.type, sim.self, target, strict);
+  ASSERT_EQ(fastest.first.action, physics::BodyAction::kTurn);
+  physics::ReachOptions loose = strict;
+  loose.turn_slack = 3;
+  loose.turn_slack_max_dir = 180.0;  // side-steps allowed: the side dash is within 3 cycles
+  EXPECT_EQ(physics::plan_reach(sim.sp, sim.type, sim.self, target, loose).first.action, physics::BodyAction::kDash);
+  const auto c = go_to_point(sim.ctx(), target, 0.5);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->kind, rcss::CommandKind::kTurn);
+}
+
 TEST(Stop, OneDashCancelsAModerateVelocity) {
   Sim sim;
   sim.self.vel = Vec2(0.3, 0.1);
