@@ -443,7 +443,7 @@ class Analyser {
     }
   }
 
-  // The defending measures (TeamStats::unpressed, free_attackers) of one play-on show.
+  // The defending measures (TeamStats::unpressed(), free_attackers()) of one play-on show.
   void count_defending(const RcgShow& s) {
     const Vec2 b = s.ball.pos;
     const RcgPlayer* nearest = nullptr;
@@ -513,8 +513,6 @@ class Analyser {
       team.territory = side == 'l' ? std::array<double, 3>{thirds_[0] / po, thirds_[1] / po, thirds_[2] / po}
                                    : std::array<double, 3>{thirds_[2] / po, thirds_[1] / po, thirds_[0] / po};
       team.pass_length_mean = team.passes_completed > 0 ? completed_length_[k] / team.passes_completed : 0.0;
-      team.unpressed = team.holder_cycles > 0 ? double(team.unpressed_cycles) / team.holder_cycles : 0.0;
-      team.free_attackers = team.attacker_cycles > 0 ? double(team.free_attacker_cycles) / team.attacker_cycles : 0.0;
     }
     if (!log_.shows.empty()) {
       for (const auto& p : log_.shows.back().players) {

@@ -34,7 +34,7 @@ constexpr double kDribbleLength = 3.0;    // m the ball moves over a dribble's k
 constexpr double kShotWideMargin = 2.0;   // m beyond a post still counted as a shot (off target)
 constexpr double kGoalHalfWidth = 7.01;   // the posts (server goal_width / 2)
 constexpr int kHeatBinsX = 42, kHeatBinsY = 28;  // 2.5 m cells over 105 x 68 m
-// The defending measures of TeamStats (unpressed, free_attackers).
+// The defending measures of TeamStats (unpressed(), free_attackers()).
 constexpr double kHolderRadius = 1.2, kPressRadius = 5.0;
 constexpr double kDangerBall = 30.0, kDangerZone = 20.0, kMarkRadius = 3.0;
 
@@ -138,7 +138,10 @@ struct TeamStats {
   //   goal centre; the share of them with none of the side's field players within kMarkRadius.
   int holder_cycles = 0, unpressed_cycles = 0;
   int attacker_cycles = 0, free_attacker_cycles = 0;
-  double unpressed = 0.0, free_attackers = 0.0;
+  double unpressed() const { return holder_cycles > 0 ? double(unpressed_cycles) / holder_cycles : 0.0; }
+  double free_attackers() const {
+    return attacker_cycles > 0 ? double(free_attacker_cycles) / attacker_cycles : 0.0;
+  }
   std::map<std::string, int> set_plays;  // restarts awarded to the side, by kind
   std::array<PlayerStats, 11> players{};
   std::vector<GoalDetail> goals_detail;

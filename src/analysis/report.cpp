@@ -89,8 +89,8 @@ json team_json(const TeamStats& t) {
   j["catch_faults"] = t.catch_faults;
   j["set_play_timeouts"] = t.set_play_timeouts;
   j["catches"] = t.catches;
-  j["unpressed"] = t.unpressed;
-  j["free_attackers"] = t.free_attackers;
+  j["unpressed"] = t.unpressed();
+  j["free_attackers"] = t.free_attackers();
   j["holder_cycles"] = t.holder_cycles;
   j["unpressed_cycles"] = t.unpressed_cycles;
   j["attacker_cycles"] = t.attacker_cycles;

@@ -42,8 +42,9 @@ ReachPlan simulate_reach(const ServerParams& sp, const PlayerType& type, const P
                          const Vec2& target, ReachMode mode, const ReachOptions& opt);
 // The fastest of the modes (in enum order on ties), except that with opt.turn_slack > 0 a plan
 // whose first command is a dash within turn_slack_max_dir of the body's line is preferred to a
-// faster one that turns first when it takes at most turn_slack cycles more. Re-planning every cycle may switch modes, so
-// its `cycles` can exceed what replanned execution takes; replanned_reach_cycles() is exact.
+// faster one that turns first when it takes at most turn_slack cycles more. Re-planning every
+// cycle may switch modes, so its `cycles` can exceed what replanned execution takes;
+// replanned_reach_cycles() is exact.
 ReachPlan plan_reach(const ServerParams& sp, const PlayerType& type, const PlayerState& s,
                      const Vec2& target, const ReachOptions& opt);
 

@@ -153,9 +153,11 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
     }
     PressPlan before;
     if (previous) before.presser = previous->presser, before.cover = previous->cover;
-    const Vec2 run = s.holder_index >= 0 && wm.opponents()[static_cast<std::size_t>(s.holder_index)].age <= 3
-                         ? Vec2(wm.opponents()[static_cast<std::size_t>(s.holder_index)].vel)
-                         : Vec2::Zero();
+    Vec2 run = Vec2::Zero();  // the holder's own motion, when we have seen it lately
+    if (s.holder_index >= 0) {
+      const auto& h = wm.opponents()[static_cast<std::size_t>(s.holder_index)];
+      if (h.age <= 3) run = h.vel;
+    }
     const PressPlan plan = plan_press(field_players, at, s.their_cycles, before, run);
     s.presser = plan.presser;
     s.press_cycles = plan.press_cycles;

@@ -59,9 +59,9 @@ struct PressPlan {
 // The holder, with the ball at `holder` in `their_cycles`, is assumed to dribble: along `run` at
 // its speed (0.7 to 1.0 m a cycle) when he is moving (his velocity, at least 0.3 m a cycle;
 // HELIOS's wingers run down the touch line, not at goal), else at 0.7 m a cycle at our goal along
-// the post bisector, stopping 6 m short of it. For a player at `from`: the first cycle k of that run at which he can stand a step
-// goal-side of the holder before him, and that spot. He goes there to stand in front of the
-// dribble instead of chasing it.
+// the post bisector, stopping 6 m short of it. For a player at `from`: the first cycle k of that
+// run at which he can stand a step goal-side of the holder before him, and that spot. He goes
+// there to stand in front of the dribble instead of chasing it.
 int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2* spot,
                     const Vec2& run = Vec2::Zero());
 

@@ -335,10 +335,10 @@ TEST(MatchAnalysis, HoldersUnpressedAndFreeAttackersNearOurGoal) {
   const MatchAnalysis m = b.analyse_it("defending");
   EXPECT_EQ(m.left.holder_cycles, 8);
   EXPECT_EQ(m.left.unpressed_cycles, 4);
-  EXPECT_DOUBLE_EQ(m.left.unpressed, 0.5);
+  EXPECT_DOUBLE_EQ(m.left.unpressed(), 0.5);
   EXPECT_EQ(m.left.attacker_cycles, 16);  // 10 and 11, 8 cycles
   EXPECT_EQ(m.left.free_attacker_cycles, 4);
-  EXPECT_DOUBLE_EQ(m.left.free_attackers, 0.25);
+  EXPECT_DOUBLE_EQ(m.left.free_attackers(), 0.25);
   EXPECT_EQ(m.right.holder_cycles, 0);  // the left never had the ball
   // A ball 30 m or more from the goal: no attackers counted.
   LogBuilder far;
