@@ -9,14 +9,26 @@ namespace {
 using namespace parallax;
 using tactics::Vec2;
 
-void BM_MinimaxGuardPoint(benchmark::State& state) {
-  double y = -10.0;
+// One cycle's guard: both ways he may face, for balls across the shooting range.
+void BM_MinimaxGuard(benchmark::State& state) {
+  const rcss::ServerParams sp;
+  const tactics::GoalieReachTable table(sp, rcss::default_player_type(sp), 1.1);
+  double x = -45.0, y = -15.0;
   for (auto _ : state) {
-    y = y > 10.0 ? -10.0 : y + 0.37;
-    benchmark::DoNotOptimize(tactics::minimax_guard_point(Vec2(-40.0, y)));
+    y = y > 15.0 ? -15.0 : y + 0.37;
+    x = x > -25.0 ? -45.0 : x + 0.23;
+    benchmark::DoNotOptimize(tactics::minimax_guard(Vec2(x, y), 90.0, table));
+    benchmark::DoNotOptimize(tactics::minimax_guard(Vec2(x, y), -90.0, table));
   }
 }
-BENCHMARK(BM_MinimaxGuardPoint);
+BENCHMARK(BM_MinimaxGuard);
+
+void BM_GoalieReachTable(benchmark::State& state) {
+  const rcss::ServerParams sp;
+  const rcss::PlayerType type = rcss::default_player_type(sp);
+  for (auto _ : state) benchmark::DoNotOptimize(tactics::GoalieReachTable(sp, type, 1.1));
+}
+BENCHMARK(BM_GoalieReachTable);
 
 void BM_PlanSave(benchmark::State& state) {
   const rcss::ServerParams sp;

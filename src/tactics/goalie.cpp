@@ -28,18 +28,27 @@ constexpr double kMaxGuardDepth = 3.0;
 // Body within this of the goal line's direction: the guard steps by omni-dash up to kOmniRange.
 constexpr double kAcrossTolerance = 25.0;
 constexpr double kOmniRange = 8.0;
+// The catch radius the guard spot plans with: catch_radius (1.3 m for the default type) less a
+// margin for noise.
+constexpr double kGuardReach = 1.1;
+// The guard faces the other way across the goal when its spot's margin is better by this.
+constexpr double kTurnRoundGain = 0.5;
 // On a shot's path within this: he stays where he is.
 constexpr double kOnPathTolerance = 0.2;
 
 // Moves the goalie to `target` keeping his body across the goal (facing +-90 degrees), so that a
 // sideways step along the line is a plain forward or backward dash with no turn first: a shot
 // leaves him no time to turn (HELIOS base's goalie does the same). Far moves turn as usual.
-rcss::Command goalie_move(const world::WorldModel& wm, const Vec2& target, double tol, double power) {
+// `facing`: +90 or -90 to face that way across the goal; 0 for whichever is nearer his body.
+rcss::Command goalie_move(const world::WorldModel& wm, const Vec2& target, double tol, double power,
+                          double facing = 0.0) {
   const auto& g = wm.game();
   const auto& self = wm.self();
   const physics::PlayerState s = self_state(wm);
   const Vec2 next = self.pos + self.vel;
-  const double want = std::fabs(geom::angle_diff_deg(self.body, 90.0)) <= 90.0 ? 90.0 : -90.0;
+  const double want = facing != 0.0 ? facing
+                      : std::fabs(geom::angle_diff_deg(self.body, 90.0)) <= 90.0 ? 90.0
+                                                                                 : -90.0;
   const double across = std::fabs(geom::angle_diff_deg(self.body, want));
   if (geom::dist(next, target) <= tol) {
     if (across > 12.0) return face(wm, self.pos + geom::polar(10.0, want));
@@ -226,21 +235,29 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
       if (auto c = skills::intercept(make_skill_context(wm))) return c;
     }
   }
-  return goalie_guard(wm);
+  return goalie_guard(wm, mem);
 }
 
-rcss::Command goalie_guard(const world::WorldModel& wm) {
+rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem) {
+  const auto& g = wm.game();
   const Vec2 ball = wm.ball().pos;
-  GuardOptions go;
-  go.max_depth = kMaxGuardDepth;
-  // Near enough to shoot: the spot with the best worst-case margin over the goal mouth; far:
-  // on the posts' bisector.
-  const Vec2 guard = geom::dist(ball, Vec2(-52.5, 0.0)) <= MinimaxGuardOptions{}.max_ball_dist
-                         ? minimax_guard_point(ball)
-                         : goalie_guard_point(ball, go);
   const bool urgent = geom::dist(ball, Vec2(-52.5, 0.0)) < kUrgentDistance;
   const double power = dash_power(wm, urgent ? 100.0 : 60.0, urgent);
-  return goalie_move(wm, guard, urgent ? 0.4 : 1.0, power);
+  if (geom::dist(ball, Vec2(-52.5, 0.0)) > MinimaxGuardOptions{}.max_ball_dist) {
+    GuardOptions go;
+    go.max_depth = kMaxGuardDepth;
+    return goalie_move(wm, goalie_guard_point(ball, go), urgent ? 0.4 : 1.0, power);
+  }
+  if (mem.reach.empty() || mem.reach.type_id() != g.self_type().id)
+    mem.reach = GoalieReachTable(g.server(), g.self_type(), kGuardReach);
+  // Near enough to shoot: the spot with the best worst-case margin over the goal mouth, for
+  // either way he may face; he turns round only for half a cycle's gain or more (a turn costs
+  // a cycle, and the spots of near-equal margins swap as the ball moves).
+  const GuardSpot keep = minimax_guard(ball, mem.guard_body, mem.reach);
+  const GuardSpot other = minimax_guard(ball, -mem.guard_body, mem.reach);
+  const GuardSpot& spot = other.margin > keep.margin + kTurnRoundGain ? other : keep;
+  mem.guard_body = spot.body;
+  return goalie_move(wm, spot.pos, urgent ? 0.4 : 1.0, power, spot.body);
 }
 
 }  // namespace parallax::tactics

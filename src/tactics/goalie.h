@@ -22,6 +22,8 @@ struct GoalieMemory {
   long holding_since = -1;          // cycles_sensed when the current set play with the ball began
   Kicker last_kicker = Kicker::kNone;  // who last had the ball at his feet, as we saw it
   Kicker kicker_before_last = Kicker::kNone;
+  GoalieReachTable reach;  // for his player type, built on first use
+  double guard_body = 90.0;  // the way he faces across the goal while guarding (+-90)
 };
 
 // Who of the others last had the ball within kicking distance, from this cycle's picture (kNone
@@ -33,8 +35,11 @@ Kicker ball_toucher(const world::WorldModel& wm);
 std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
                                             GoalieMemory& mem, std::vector<std::string>& events);
 
-// Only guarding: to the spot on the post bisector (used while he may not touch the ball).
-rcss::Command goalie_guard(const world::WorldModel& wm);
+// Only guarding (also while he may not touch the ball): with the ball within 30 m of our goal, to
+// the spot with the best worst-case margin over the goal mouth (minimax_guard), facing across
+// the goal the way whose spot is better by a cycle (else the way he faces); farther, on the post
+// bisector.
+rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem);
 
 // The goalie with the ball in his hands or at a goal kick (our set play inside our area).
 std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,

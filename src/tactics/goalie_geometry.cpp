@@ -95,68 +95,114 @@ Vec2 goalie_guard_point(const Vec2& ball, const GuardOptions& opt) {
   return p;
 }
 
-namespace {
-// Distance covered after k cycles of full dashes from rest (player_decay 0.4, dash 100 x
-// dash_power_rate 0.006): 0.6, 1.44, 2.38, 3.35, ... m.
-struct LateralTable {
-  std::array<double, 40> covered{};
-  LateralTable() {
-    double pos = 0.0, vel = 0.0;
-    for (double& c : covered) {
-      vel = vel * 0.4 + 0.6;
-      pos += vel;
-      c = pos;
+GoalieReachTable::GoalieReachTable(const rcss::ServerParams& sp, const rcss::PlayerType& type,
+                                   double reach)
+    : type_id_(type.id),
+      cells_(static_cast<std::size_t>(kSide) * kSide, static_cast<unsigned short>(kUnreachable * 100)) {
+  // For each dash direction, where n full dashes from rest take him (P_n); a cell within `reach`
+  // of P_n but not of P_(n-1) is reached part way through the n-th cycle, interpolated on the
+  // distances. The fewest cycles over the directions, in hundredths.
+  constexpr int kMaxCycles = 30;
+  const int r_cells = static_cast<int>(std::ceil(reach / kStep)) + 1;
+  for (int dir = -180; dir < 180; dir += 5) {
+    PlayerState s;
+    s.body = 0.0;
+    PlayerCommand dash;
+    dash.action = physics::BodyAction::kDash;
+    dash.power = 100.0;
+    dash.dir = dir;
+    Vec2 prev = s.pos;
+    for (int n = 0; n <= kMaxCycles; ++n) {
+      if (n > 0) {
+        prev = s.pos;
+        s = physics::step_player(sp, type, s, dash);
+        s.stamina = sp.stamina_max;  // the table is about speed; stamina is the caller's policy
+      }
+      const int cx = static_cast<int>(std::lround(s.pos.x() / kStep));
+      const int cy = static_cast<int>(std::lround(s.pos.y() / kStep));
+      for (int ix = cx - r_cells; ix <= cx + r_cells; ++ix) {
+        if (ix < -kHalfCells || ix > kHalfCells) continue;
+        for (int iy = cy - r_cells; iy <= cy + r_cells; ++iy) {
+          if (iy < -kHalfCells || iy > kHalfCells) continue;
+          const Vec2 cell(ix * kStep, iy * kStep);
+          const double d_now = geom::dist(cell, s.pos);
+          if (d_now > reach) continue;
+          double t = n;
+          const double d_before = geom::dist(cell, prev);
+          if (n > 0 && d_before > reach) t = n - 1 + (d_before - reach) / (d_before - d_now);
+          auto& c = cells_[static_cast<std::size_t>((ix + kHalfCells) * kSide + (iy + kHalfCells))];
+          c = std::min(c, static_cast<unsigned short>(std::lround(t * 100.0)));
+        }
+      }
     }
   }
-};
-const LateralTable kLateral;
-}  // namespace
-
-int goalie_lateral_cycles(double lateral) {
-  if (lateral <= 0.0) return 0;
-  for (std::size_t k = 0; k < kLateral.covered.size(); ++k)
-    if (kLateral.covered[k] >= lateral) return static_cast<int>(k) + 2;  // a cycle to see the kick
-  return static_cast<int>(kLateral.covered.size()) + 1;
 }
 
-Vec2 minimax_guard_point(const Vec2& ball, const MinimaxGuardOptions& opt) {
-  const Vec2 goal(kGoalLineX, 0.0);
-  if (geom::dist(ball, goal) > opt.max_ball_dist || ball.x() <= opt.min_x + 0.5)
-    return goalie_guard_point(ball);
-  // Cycles a ball from `ball` needs to travel `len` m at the fastest shot; 99 when it cannot.
-  const double log_decay = std::log(opt.decay);
-  auto ball_cycles = [&](double len) {
-    const double f = 1.0 - len * (1.0 - opt.decay) / opt.shot_speed;
-    if (f <= 0.0) return 99.0;
-    return std::log(f) / log_decay;
-  };
-  constexpr int kTargets = 15;
-  const double bisector_y = goalie_guard_point(ball).y();
-  Vec2 best = goalie_guard_point(ball);
-  double best_margin = -1e9, best_tie = 1e9;
-  std::array<double, kTargets> cross_y{}, t_ball{};
+double GoalieReachTable::cycles(const Vec2& offset_body) const {
+  if (cells_.empty()) return kUnreachable;
+  const long ix = std::lround(offset_body.x() / kStep), iy = std::lround(offset_body.y() / kStep);
+  if (ix < -kHalfCells || ix > kHalfCells || iy < -kHalfCells || iy > kHalfCells) return kUnreachable;
+  return cells_[static_cast<std::size_t>((ix + kHalfCells) * kSide + (iy + kHalfCells))] * 0.01;
+}
+
+ShotAims::ShotAims(const Vec2& ball, const MinimaxGuardOptions& opt) {
+  const int n_aims = std::max(2, opt.targets);
+  paths_.resize(static_cast<std::size_t>(n_aims));
+  for (int i = 0; i < n_aims; ++i) {
+    const double ty = -kGoalHalfWidth + 0.3 + (2.0 * kGoalHalfWidth - 0.6) * i / (n_aims - 1);
+    const Vec2 to(kGoalLineX, ty);
+    if (geom::dist(to, ball) < 1e-6) continue;
+    const Vec2 dir = (to - ball).normalized();
+    Vec2 p = ball;
+    double v = opt.shot_speed;
+    auto& path = paths_[static_cast<std::size_t>(i)];
+    for (int k = 1; k <= 40 && v > 0.05; ++k) {
+      p += dir * v;
+      v *= opt.decay;
+      if (p.x() < kGoalLineX) break;
+      path.push_back(p);
+    }
+  }
+}
+
+ShotAims::Margins ShotAims::margins(const Vec2& at, double body, const GoalieReachTable& table,
+                                    double give_up_below) const {
+  const double c = std::cos(body * kDeg2Rad), s = std::sin(body * kDeg2Rad);
+  Margins out;
+  out.worst = GoalieReachTable::kUnreachable;
+  double sum = 0.0;
+  for (const auto& path : paths_) {
+    double m = -GoalieReachTable::kUnreachable;
+    for (std::size_t k = 0; k < path.size(); ++k) {  // k dashes when the ball is at point k + 1
+      const Vec2 d = path[k] - at;
+      m = std::max(m, static_cast<double>(k) - table.cycles(Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y())));
+    }
+    out.worst = std::min(out.worst, m);
+    if (out.worst < give_up_below) return out;
+    sum += m;
+  }
+  out.mean = paths_.empty() ? 0.0 : sum / static_cast<double>(paths_.size());
+  return out;
+}
+
+GuardSpot minimax_guard(const Vec2& ball, double body, const GoalieReachTable& table,
+                        const MinimaxGuardOptions& opt) {
+  const ShotAims aims(ball, opt);
+  const double bisector_y = posts_bisector_point(ball).y();
+  GuardSpot best;
+  best.body = body;
+  best.pos = goalie_guard_point(ball);
   for (double x = opt.min_x; x <= opt.max_x + 1e-9; x += 0.5) {
     if (x >= ball.x() - 1.5) break;
-    // Where each shot passes his x and when: the same for every y he might stand at.
-    const double along = (ball.x() - x) / (ball.x() - kGoalLineX);
-    for (int i = 0; i < kTargets; ++i) {
-      const double ty = -kGoalHalfWidth + 0.3 + (2.0 * kGoalHalfWidth - 0.6) * i / (kTargets - 1);
-      const Vec2 cross = ball + (Vec2(kGoalLineX, ty) - ball) * along;
-      cross_y[static_cast<std::size_t>(i)] = cross.y();
-      t_ball[static_cast<std::size_t>(i)] = ball_cycles(geom::dist(ball, cross));
-    }
-    for (double y = -kGoalHalfWidth; y <= kGoalHalfWidth + 1e-9; y += 0.25) {
-      double worst = 1e9;
-      for (int i = 0; i < kTargets; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        worst = std::min(worst, t_ball[k] - goalie_lateral_cycles(std::fabs(cross_y[k] - y) - opt.reach));
-      }
-      // Ties (several spots equally good): the one nearer the posts' bisector, and deeper.
-      const double tie = std::fabs(y - bisector_y) * 0.01 + (x - opt.min_x) * 0.001;
-      if (worst > best_margin + 1e-9 || (worst > best_margin - 1e-9 && tie < best_tie)) {
-        best_margin = worst;
-        best_tie = tie;
-        best = Vec2(x, y);
+    for (double y = -7.0; y <= 7.0 + 1e-9; y += 0.25) {
+      const auto m = aims.margins(Vec2(x, y), body, table, best.margin - 0.1);
+      if (m.worst < best.margin - 0.1) continue;  // cannot win
+      const double score = m.worst + 0.03 * std::min(m.mean, m.worst + 3.0) - 0.01 * std::fabs(y - bisector_y) -
+                           0.001 * (x - opt.min_x);
+      if (score > best.score) {
+        best.margin = m.worst;
+        best.score = score;
+        best.pos = Vec2(x, y);
       }
     }
   }

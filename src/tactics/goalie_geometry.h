@@ -57,26 +57,73 @@ struct GuardOptions {
 // slid along the bisector when that costs at most 1 m of extra depth, else clamped.
 Vec2 goalie_guard_point(const Vec2& ball, const GuardOptions& opt = {});
 
-struct MinimaxGuardOptions {
-  double shot_speed = 3.0;      // the fastest shot (ball_speed_max)
-  double decay = 0.94;          // ball_decay
-  double reach = 1.1;           // catch radius less a margin
-  double min_x = -51.5, max_x = -48.5;  // the band of depths tried
-  double max_ball_dist = 30.0;  // farther away a shot is no threat: goalie_guard_point instead
+// How many cycles a goalie at rest needs to get within `reach` of a point, by the point's offset
+// in his body frame (x along his body, y to his left): full dashes in one fixed direction, the
+// best of every 5 degrees (v18+ dash directions: a side dash at side_dash_rate, a back dash at
+// back_dash_rate, so a goalie across the goal steps forward faster than backward), no turn.
+// The cycles are fractional: a point reached part way through a cycle's move (interpolated),
+// so that margins compare smoothly. Built once per player type; kUnreachable for offsets beyond
+// the table (about 14 m).
+class GoalieReachTable {
+ public:
+  static constexpr int kUnreachable = 99;
+  GoalieReachTable() = default;  // empty: every offset is kUnreachable
+  GoalieReachTable(const rcss::ServerParams& sp, const rcss::PlayerType& type, double reach);
+  double cycles(const Vec2& offset_body) const;  // to 0.01
+  int type_id() const { return type_id_; }
+  bool empty() const { return cells_.empty(); }
+
+ private:
+  static constexpr double kStep = 0.1;
+  static constexpr int kHalfCells = 140;  // 14 m each way
+  static constexpr int kSide = 2 * kHalfCells + 1;
+  int type_id_ = -1;
+  std::vector<unsigned short> cells_;  // hundredths of a cycle
 };
 
-// Cycles a goalie at rest, body across the goal, needs to move `lateral` m along the line (one
-// cycle to see the kick, then full dashes: 0.6, 1.44, 2.38, 3.35, ... m).
-int goalie_lateral_cycles(double lateral);
+struct MinimaxGuardOptions {
+  double shot_speed = 3.0;               // the fastest shot (ball_speed_max)
+  double decay = 0.94;                   // ball_decay
+  // The band of depths tried: farther out, a pass across the box leaves the goal open.
+  double min_x = -52.0, max_x = -48.5;
+  double max_ball_dist = 30.0;           // farther away a shot is no threat
+  int targets = 15;                      // aims spread over the goal mouth
+};
 
-// The goalie's spot when the ball is near enough to shoot: the point of the band
-// min_x <= x <= max_x that maximises the worst margin over shots at every point of the goal
-// mouth, the margin being the cycles the ball needs to cross his x minus the cycles he needs to
-// get within reach of where it crosses (goalie_lateral_cycles). A shot at the near post arrives
-// soonest, so he stands nearer the near post than the bisector of the posts would put him; a
-// closer ball brings him out (the angle narrows) only as far as the far post stays reachable.
-// Beyond max_ball_dist: goalie_guard_point.
-Vec2 minimax_guard_point(const Vec2& ball, const MinimaxGuardOptions& opt = {});
+struct GuardSpot {
+  Vec2 pos = Vec2::Zero();
+  double body = 90.0;     // +-90: across the goal
+  double margin = -GoalieReachTable::kUnreachable;  // the worst aim's margin in cycles
+  double score = -1e9;    // margin plus the tie-breaks: what the search maximised
+};
+
+// Shots at shot_speed from a ball at every aim spread over the goal mouth (posts less 0.3 m),
+// each as the ball's positions at cycles 1, 2, ... while in front of the goal line; and how a
+// goalie standing somewhere would fare against them.
+class ShotAims {
+ public:
+  ShotAims(const Vec2& ball, const MinimaxGuardOptions& opt = {});
+  struct Margins {
+    double worst = 0.0;  // of the aims, the least margin
+    double mean = 0.0;   // over the aims (not filled when worst fell below give_up_below)
+  };
+  // An aim's margin for a goalie at rest at `at`, body `body`: the best over the path's points
+  // k = 1, 2, ... of (k - 1: the dashes he has, a cycle going to seeing the kick) less the
+  // cycles `table` says he needs to get there. Stops as soon as worst < give_up_below.
+  Margins margins(const Vec2& at, double body, const GoalieReachTable& table,
+                  double give_up_below = -1e9) const;
+
+ private:
+  std::vector<std::vector<Vec2>> paths_;
+};
+
+// The goalie's spot when the ball is near enough to shoot, for a goalie standing with his body
+// at `body` (+90 or -90, across the goal): of the band min_x <= x <= max_x, |y| <= 7 (0.5 by
+// 0.25 m), the spot with the best worst margin over ShotAims(ball), with small tie-breaks
+// (within 0.1 cycle): a better mean margin, nearer the posts' bisector, deeper. Facing one way
+// he steps forward faster than he backs, so the spot lies a little towards his back.
+GuardSpot minimax_guard(const Vec2& ball, double body, const GoalieReachTable& table,
+                        const MinimaxGuardOptions& opt = {});
 
 // A point on the segment from the ball holder to `goal` (our goal centre, or
 // posts_bisector_point(holder)) at `distance` m from the holder (clamped to the segment), kept

@@ -195,7 +195,7 @@ std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel&
                                       !(in_our_penalty_area(ball, 0.0) &&
                                         g.play_mode().kind != PlayModeKind::kKickOff);
   if (taker_lock_ && !wm.ball_kickable()) {  // kicked already (a goal kick still in the area)
-    if (g.goalie()) return goalie_guard(wm);
+    if (g.goalie()) return goalie_guard(wm, goalie_mem_);
     return play_on(wm);
   }
   if (g.goalie() && goalie_takes) return goalie_with_ball(wm, goalie_mem_, mode_start_cycle_);
@@ -269,7 +269,7 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
     // someone else has: guard the goal meanwhile.
     if (taker_lock_) {
       if (!taker_dashed_ && wm.ball_kickable()) return goalie_with_ball(wm, goalie_mem_, -1000);
-      return goalie_guard(wm);
+      return goalie_guard(wm, goalie_mem_);
     }
     return goalie_play(wm);
   }

@@ -280,20 +280,69 @@ TEST(GoalieCatch, AimsAtTheBallWhenItIsWithinTheReliableLength) {
 namespace parallax::tactics {
 namespace {
 
-TEST(GoalieGuard, MinimaxSpotFavoursTheNearPostForAWideBall) {
-  EXPECT_EQ(goalie_lateral_cycles(0.0), 0);
-  EXPECT_EQ(goalie_lateral_cycles(0.6), 2);
-  EXPECT_EQ(goalie_lateral_cycles(2.0), 4);
+class GoalieGuardTest : public ::testing::Test {
+ protected:
+  rcss::ServerParams sp;
+  rcss::PlayerType type = rcss::default_player_type(sp);
+  GoalieReachTable table{sp, type, 1.1};
+};
+
+TEST_F(GoalieGuardTest, ReachTableStepsForwardFasterThanBackAndSideways) {
+  EXPECT_EQ(table.cycles(Vec2(0.0, 0.0)), 0.0);
+  EXPECT_EQ(table.cycles(Vec2(1.0, 0.0)), 0.0);  // within reach where he stands
+  // 1.9 m to go forward: 0.6, 1.44, 2.38 m after 1, 2, 3 dashes, so part way through the third.
+  EXPECT_GT(table.cycles(Vec2(3.0, 0.0)), 2.0);
+  EXPECT_LE(table.cycles(Vec2(3.0, 0.0)), 3.0);
+  EXPECT_NEAR(table.cycles(Vec2(3.0, 0.0)), 2.0 + (1.9 - 1.44) / (2.38 - 1.44), 0.1);
+  // Backward at back_dash_rate 0.7: 0.42, 1.01, 1.67, 2.35 m.
+  EXPECT_GT(table.cycles(Vec2(-3.0, 0.0)), 3.0);
+  EXPECT_LE(table.cycles(Vec2(-3.0, 0.0)), 4.0);
+  // Sideways (side_dash_rate 0.4) is slower still, whichever dash direction is best.
+  EXPECT_GT(table.cycles(Vec2(0.0, 3.0)), 4.0);
+  EXPECT_EQ(table.cycles(Vec2(0.0, 3.0)), table.cycles(Vec2(0.0, -3.0)));
+  EXPECT_EQ(table.cycles(Vec2(30.0, 0.0)), GoalieReachTable::kUnreachable);
+  EXPECT_EQ(GoalieReachTable().cycles(Vec2(1.0, 0.0)), GoalieReachTable::kUnreachable);
+}
+
+TEST_F(GoalieGuardTest, MinimaxSpotLiesTowardsHisBackForACentralBall) {
+  const Vec2 ball(-38.0, 0.0);
+  const GuardSpot left = minimax_guard(ball, 90.0, table);   // facing +y
+  const GuardSpot right = minimax_guard(ball, -90.0, table);
+  EXPECT_EQ(left.body, 90.0);
+  EXPECT_LT(left.pos.y(), 0.0);  // he backs slower than he steps forward
+  EXPECT_NEAR(right.pos.y(), -left.pos.y(), 1e-9);
+  EXPECT_NEAR(right.pos.x(), left.pos.x(), 1e-9);
+  EXPECT_NEAR(right.margin, left.margin, 1e-9);
+  EXPECT_GE(left.pos.x(), -52.0);
+  EXPECT_LE(left.pos.x(), -47.0);
+}
+
+TEST_F(GoalieGuardTest, MinimaxSpotForAWideBallFavoursTheNearPostAndFacesTheFarOne) {
   const Vec2 wide(-46.5, -11.4);
-  const Vec2 m = minimax_guard_point(wide);
-  const Vec2 b = goalie_guard_point(wide);
-  EXPECT_LT(m.y(), b.y());  // nearer the near post (y = -7.01) than the bisector
-  EXPECT_GE(m.x(), -51.5);
-  EXPECT_LE(m.x(), -48.5);
-  // A central ball: the centre of the goal.
-  EXPECT_NEAR(minimax_guard_point(Vec2(-38.0, 0.0)).y(), 0.0, 0.3);
-  // Far away: the bisector rule.
-  EXPECT_EQ(minimax_guard_point(Vec2(0.0, 10.0)), goalie_guard_point(Vec2(0.0, 10.0)));
+  const GuardSpot to_far = minimax_guard(wide, 90.0, table);    // facing the far post (+y)
+  const GuardSpot to_near = minimax_guard(wide, -90.0, table);
+  EXPECT_LT(to_far.pos.y(), goalie_guard_point(wide).y());  // nearer the near post than the bisector
+  EXPECT_LT(to_near.pos.y(), goalie_guard_point(wide).y());
+  // The search's spot beats the bisector rule's against the worst aim, by a good part of a cycle.
+  const ShotAims aims(wide);
+  for (const GuardSpot& g : {to_far, to_near}) {
+    EXPECT_NEAR(aims.margins(g.pos, g.body, table).worst, g.margin, 1e-9);
+    EXPECT_GT(g.margin, aims.margins(goalie_guard_point(wide), g.body, table).worst + 0.3);
+  }
+}
+
+TEST_F(GoalieGuardTest, ShotAimsMarginsCountTheCyclesToEachAimsPath) {
+  // A ball 10.5 m out in front of the goal and a goalie on the goal line: the aims at the posts
+  // pass 6.7 m from him sideways, too far; standing in the middle of the line he has no chance
+  // at the corners but some at the centre.
+  const ShotAims aims(Vec2(-42.0, 0.0));
+  const auto centre = aims.margins(Vec2(-52.0, 0.0), 90.0, table);
+  EXPECT_LT(centre.worst, -1.0);
+  EXPECT_GT(centre.mean, centre.worst);
+  // Off to one side he is worse off at the far corner.
+  EXPECT_LT(aims.margins(Vec2(-52.0, 3.0), 90.0, table).worst, centre.worst);
+  // give_up_below stops early with a worst below it.
+  EXPECT_LT(aims.margins(Vec2(-52.0, 3.0), 90.0, table, 5.0).worst, 5.0);
 }
 
 }  // namespace
