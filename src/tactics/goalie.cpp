@@ -228,19 +228,30 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
   const int self_row = s.table.self_index();
   if (cs.play_on && self_row >= 0) {
     const auto& mine = s.table.results()[static_cast<std::size_t>(self_row)];
-    const bool first = mine.cycles >= 0 && (s.their_cycles < 0 || mine.cycles + 1 < s.their_cycles) &&
+    // Once going he keeps on while no opponent is sooner (a chase dropped and taken up again
+    // every other cycle left him turning between the ball and his spot).
+    const bool going = mem.last_chase == now - 1;
+    const int lead = going ? 0 : 2;
+    const bool first = mine.cycles >= 0 && (s.their_cycles < 0 || mine.cycles + lead <= s.their_cycles) &&
                        (s.our_cycles < 0 || mine.cycles <= s.our_cycles);
     const Vec2 at = mine.ball_pos;
     if (first && at.x() < -34.0 && std::fabs(at.y()) < 22.0) {
-      if (auto c = skills::intercept(make_skill_context(wm))) return c;
+      if (auto c = skills::intercept(make_skill_context(wm))) {
+        if (!going)
+          events.push_back("chase time " + std::to_string(g.time()) + " mine " + std::to_string(mine.cycles) +
+                           " theirs " + std::to_string(s.their_cycles) + " ours " + std::to_string(s.our_cycles));
+        mem.last_chase = now;
+        return c;
+      }
     }
   }
-  return goalie_guard(wm, mem);
+  // Against the ball where an opponent will have it (a pass's receiver shoots first time).
+  return goalie_guard(wm, mem, s.they_win_ball ? s.holder : std::nullopt);
 }
 
-rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem) {
+rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem, std::optional<Vec2> shot_from) {
   const auto& g = wm.game();
-  const Vec2 ball = wm.ball().pos;
+  const Vec2 ball = shot_from.value_or(wm.ball().pos);
   const bool urgent = geom::dist(ball, Vec2(-52.5, 0.0)) < kUrgentDistance;
   const double power = dash_power(wm, urgent ? 100.0 : 60.0, urgent);
   if (geom::dist(ball, Vec2(-52.5, 0.0)) > MinimaxGuardOptions{}.max_ball_dist) {

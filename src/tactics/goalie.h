@@ -24,6 +24,7 @@ struct GoalieMemory {
   Kicker kicker_before_last = Kicker::kNone;
   GoalieReachTable reach;  // for his player type, built on first use
   double guard_body = 90.0;  // the way he faces across the goal while guarding (+-90)
+  long last_chase = -1000;   // cycles_sensed of the last cycle he went for the ball
 };
 
 // Who of the others last had the ball within kicking distance, from this cycle's picture (kNone
@@ -38,8 +39,10 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
 // Only guarding (also while he may not touch the ball): with the ball within 30 m of our goal, to
 // the spot with the best worst-case margin over the goal mouth (minimax_guard), facing across
 // the goal the way whose spot is better by a cycle (else the way he faces); farther, on the post
-// bisector.
-rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem);
+// bisector. `shot_from`: where the ball will be shot from, when not from where it is (the point
+// where an opponent gets it).
+rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem,
+                           std::optional<Vec2> shot_from = std::nullopt);
 
 // The goalie with the ball in his hands or at a goal kick (our set play inside our area).
 std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,
