@@ -31,8 +31,11 @@ constexpr double kOmniRange = 8.0;
 // The catch radius the guard spot plans with: catch_radius (1.3 m for the default type) less a
 // margin for noise.
 constexpr double kGuardReach = 1.1;
-// The guard faces the other way across the goal when its spot's margin is better by this.
-constexpr double kTurnRoundGain = 0.5;
+// The guard faces the other way across the goal when its spot's margin is better by this, and
+// not again within kTurnRoundHold cycles (the two ways' margins swap back and forth as the ball
+// rolls, and he had turned round four times in ten cycles).
+constexpr double kTurnRoundGain = 1.0;
+constexpr long kTurnRoundHold = 20;
 // On a shot's path within this: he stays where he is.
 constexpr double kOnPathTolerance = 0.2;
 
@@ -262,11 +265,13 @@ rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem, std::
   if (mem.reach.empty() || mem.reach.type_id() != g.self_type().id)
     mem.reach = GoalieReachTable(g.server(), g.self_type(), kGuardReach);
   // Near enough to shoot: the spot with the best worst-case margin over the goal mouth, for
-  // either way he may face; he turns round only for half a cycle's gain or more (a turn costs
-  // a cycle, and the spots of near-equal margins swap as the ball moves).
+  // either way he may face; he turns round only for a clear gain (a turn costs a cycle).
   const GuardSpot keep = minimax_guard(ball, mem.guard_body, mem.reach);
   const GuardSpot other = minimax_guard(ball, -mem.guard_body, mem.reach);
-  const GuardSpot& spot = other.margin > keep.margin + kTurnRoundGain ? other : keep;
+  const long now = g.cycles_sensed();
+  const bool turn_round = other.margin > keep.margin + kTurnRoundGain && now - mem.guard_turned >= kTurnRoundHold;
+  const GuardSpot& spot = turn_round ? other : keep;
+  if (turn_round) mem.guard_turned = now;
   mem.guard_body = spot.body;
   return goalie_move(wm, spot.pos, urgent ? 0.4 : 1.0, power, spot.body);
 }

@@ -24,6 +24,7 @@ struct GoalieMemory {
   Kicker kicker_before_last = Kicker::kNone;
   GoalieReachTable reach;  // for his player type, built on first use
   double guard_body = 90.0;  // the way he faces across the goal while guarding (+-90)
+  long guard_turned = -1000;  // cycles_sensed when he last chose to face the other way
   long last_chase = -1000;   // cycles_sensed of the last cycle he went for the ball
 };
 
