@@ -30,16 +30,8 @@ constexpr int kTakeBallMargin = 1;
 constexpr int kEngageCycles = 2;
 }  // namespace
 
-double box_keep_x(const Vec2& ball) { return std::max(-44.0, ball.x() - 3.0); }
-
 DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2& home, const Vec2& ball,
-                             int my_ball_cycles, bool box_keeper) {
-  // A centre back near our goal stays in the box: his mark goal-side from deeper, his line deeper.
-  const bool keep_box = box_keeper && geom::dist(ball, kOurGoal) < kBoxKeepDistance;
-  const auto in_box = [&](Vec2 p) {
-    if (keep_box) p.x() = std::min(p.x(), box_keep_x(ball));
-    return keep_out_of_goal_area(p, home);
-  };
+                             int my_ball_cycles) {
   DefenceTarget t;
   t.pos = home;
   if (s.they_win_ball && unum == s.presser) {
@@ -62,7 +54,7 @@ DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2
   }
   if (const Assignment* a = my_mark(s, unum)) {
     t.task = DefenceTask::kMark;
-    t.pos = in_box(a->spot);
+    t.pos = keep_out_of_goal_area(a->spot, home);
     t.urgent = geom::dist(a->spot, kOurGoal) < kUrgentGoalDistance;
     return t;
   }
@@ -71,7 +63,7 @@ DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2
     t.pos = Vec2(std::min(home.x(), s.defence_line_x), home.y());
     // Squeeze towards the ball's side: the line stays compact across the pitch.
     t.pos.y() = 0.7 * home.y() + 0.3 * std::clamp(ball.y(), -20.0, 20.0);
-    t.pos = in_box(t.pos);
+    t.pos = keep_out_of_goal_area(t.pos, home);
     t.urgent = geom::dist(ball, kOurGoal) < kUrgentGoalDistance;
     return t;
   }

@@ -24,14 +24,7 @@ struct DefenceTarget {
 };
 
 // Where `unum` goes while defending, from the cycle's situation; `home` is his formation spot.
-// `box_keeper`: a centre back. With the ball within kBoxKeepDistance of our goal he marks or holds
-// the line no farther out than box_keep_x(ball), so that the box is never left to the goalie.
 DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2& home, const Vec2& ball,
-                             int my_ball_cycles, bool box_keeper = false);
-
-constexpr double kBoxKeepDistance = 35.0;
-// The farthest out a centre back marks with the ball near our goal: 3 m goal-side of the ball,
-// but never upfield of x = -44 (the cutback's spot, between the penalty spot and the goal area).
-double box_keep_x(const Vec2& ball);
+                             int my_ball_cycles);
 
 }  // namespace parallax::tactics

@@ -30,12 +30,6 @@ bool in_our_penalty_area(const Vec2& p, double margin) {
   return p.x() < -36.0 + margin && std::fabs(p.y()) < 20.16 + margin;
 }
 
-// A centre back: a defender whose normal-formation spot with the ball on the centre spot is
-// within 10 m of the pitch's long axis (the full-backs stand wider).
-bool centre_back(const FormationSet& f, int unum) {
-  return f.role(unum) == Role::kDefender && std::fabs(f.get(Shape::kNormal).position(unum, Vec2(0, 0)).y()) < 10.0;
-}
-
 // Cycles of a set play we wait before kicking, so teammates can take their positions.
 constexpr int kSetPlayWait = 12;
 // After our set-play kick the taker stays this far from the ball until another player has
@@ -238,8 +232,7 @@ std::optional<rcss::Command> TeamDecision::their_set_play(const world::WorldMode
   if (const Assignment* mark = my_mark(situation_, g.unum())) {
     int cycles = 0;
     teammates_ahead(&cycles);
-    const DefenceTarget d = defence_target(situation_, g.unum(), formations_.role(g.unum()), target, ball, cycles,
-                                           centre_back(formations_, g.unum()));
+    const DefenceTarget d = defence_target(situation_, g.unum(), formations_.role(g.unum()), target, ball, cycles);
     if (d.task == DefenceTask::kMark && mark->opponent_index >= 0) target = d.pos;
   }
   // Keep 9.15 m (plus a margin for our estimate) from the ball, and out of their penalty area at
@@ -311,8 +304,8 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
   const Vec2 ball = wm.ball().pos;
   Vec2 target = shape().position(g.unum(), ball);
   if (s.they_win_ball) {
-    const DefenceTarget d = defence_target(s, g.unum(), formations_.role(g.unum()), target, ball, my_cycles,
-                                           centre_back(formations_, g.unum()));
+    const DefenceTarget d =
+        defence_target(s, g.unum(), formations_.role(g.unum()), target, ball, my_cycles);
     // The log names each change of task (and of the opponent marked), for the match's review.
     const Assignment* mark = d.task == DefenceTask::kMark ? my_mark(s, g.unum()) : nullptr;
     // For a mark the opponent's number (99 unknown); for the cover, the presser he covers.

@@ -130,34 +130,5 @@ TEST(DefenceTarget, EachTaskItsPlace) {
   EXPECT_DOUBLE_EQ(line.pos.x(), -38.0);
 }
 
-TEST(DefenceTarget, CentreBacksKeepTheBoxWithTheBallNearOurGoal) {
-  EXPECT_DOUBLE_EQ(box_keep_x(Vec2(-30.0, 0.0)), -33.0);   // 3 m goal-side of the ball
-  EXPECT_DOUBLE_EQ(box_keep_x(Vec2(-50.0, -25.0)), -44.0);  // at our goal line: at the cutback spot
-  // A winger at our goal line, a centre back marking a forward at the edge of the box.
-  const Vec2 ball(-49.0, -22.0);
-  Situation s = defending(ball);
-  s.marks.clear();
-  Assignment a;
-  a.marker_unum = 2;
-  a.spot = Vec2(-35.0, -4.0);
-  s.marks.push_back(a);
-  const DefenceTarget kept = defence_target(s, 2, Role::kDefender, Vec2(-44, -4), ball, 9, true);
-  EXPECT_EQ(kept.task, DefenceTask::kMark);
-  EXPECT_DOUBLE_EQ(kept.pos.x(), -44.0);
-  EXPECT_DOUBLE_EQ(kept.pos.y(), -4.0);  // on his mark's side of the box
-  // A full-back marks where the marking says.
-  EXPECT_EQ(defence_target(s, 2, Role::kDefender, Vec2(-44, -4), ball, 9, false).pos, a.spot);
-  // Far from our goal the centre back follows his mark out.
-  const Vec2 far(-10.0, 0.0);
-  Situation f = defending(far);
-  f.marks = s.marks;
-  EXPECT_EQ(defence_target(f, 2, Role::kDefender, Vec2(-30, -4), far, 9, true).pos, a.spot);
-  // And the line, with no mark, is held from deeper too.
-  Situation l = defending(ball);
-  l.marks.clear();
-  l.defence_line_x = -38.0;
-  EXPECT_LE(defence_target(l, 4, Role::kDefender, Vec2(-38, -8), ball, 9, true).pos.x(), -44.0);
-}
-
 }  // namespace
 }  // namespace parallax::tactics
