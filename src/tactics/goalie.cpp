@@ -266,10 +266,12 @@ rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem, std::
     mem.reach = GoalieReachTable(g.server(), g.self_type(), kGuardReach);
   // Near enough to shoot: the spot with the best worst-case margin over the goal mouth, for
   // either way he may face; he turns round only for a clear gain (a turn costs a cycle).
-  const GuardSpot keep = minimax_guard(ball, mem.guard_body, mem.reach);
-  const GuardSpot other = minimax_guard(ball, -mem.guard_body, mem.reach);
   const long now = g.cycles_sensed();
-  const bool turn_round = other.margin > keep.margin + kTurnRoundGain && now - mem.guard_turned >= kTurnRoundHold;
+  const GuardSpot keep = minimax_guard(ball, mem.guard_body, mem.reach);
+  // The other way is weighed every 4th cycle (the search costs about 0.3 ms a way).
+  const bool may_turn = now - mem.guard_turned >= kTurnRoundHold && now % 4 == 0;
+  const GuardSpot other = may_turn ? minimax_guard(ball, -mem.guard_body, mem.reach) : keep;
+  const bool turn_round = may_turn && other.margin > keep.margin + kTurnRoundGain;
   const GuardSpot& spot = turn_round ? other : keep;
   if (turn_round) mem.guard_turned = now;
   mem.guard_body = spot.body;

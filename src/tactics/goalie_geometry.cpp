@@ -192,20 +192,25 @@ GuardSpot minimax_guard(const Vec2& ball, double body, const GoalieReachTable& t
   GuardSpot best;
   best.body = body;
   best.pos = goalie_guard_point(ball);
-  for (double x = opt.min_x; x <= opt.max_x + 1e-9; x += 0.5) {
-    if (x >= ball.x() - 1.5) break;
-    for (double y = -7.0; y <= 7.0 + 1e-9; y += 0.25) {
-      const auto m = aims.margins(Vec2(x, y), body, table, best.margin - 0.1);
-      if (m.worst < best.margin - 0.1) continue;  // cannot win
-      const double score = m.worst + 0.03 * std::min(m.mean, m.worst + 3.0) - 0.01 * std::fabs(y - bisector_y) -
-                           0.001 * (x - opt.min_x);
-      if (score > best.score) {
-        best.margin = m.worst;
-        best.score = score;
-        best.pos = Vec2(x, y);
+  const double max_x = std::min(opt.max_x, ball.x() - 1.5);
+  auto search = [&](double x0, double x1, double dx, double y0, double y1, double dy) {
+    for (double x = std::max(x0, opt.min_x); x <= std::min(x1, max_x) + 1e-9; x += dx) {
+      for (double y = std::max(y0, -7.0); y <= std::min(y1, 7.0) + 1e-9; y += dy) {
+        const auto m = aims.margins(Vec2(x, y), body, table, best.margin - 0.1);
+        if (m.worst < best.margin - 0.1) continue;  // cannot win
+        const double score = m.worst + 0.03 * std::min(m.mean, m.worst + 3.0) -
+                             0.01 * std::fabs(y - bisector_y) - 0.001 * (x - opt.min_x);
+        if (score > best.score) {
+          best.margin = m.worst;
+          best.score = score;
+          best.pos = Vec2(x, y);
+        }
       }
     }
-  }
+  };
+  // The whole band (a coarse search and a fine one around its best missed better spots: the
+  // margins change by tenths of a cycle from one quarter-metre to the next).
+  search(opt.min_x, opt.max_x, 0.5, -7.0, 7.0, 0.25);
   return best;
 }
 

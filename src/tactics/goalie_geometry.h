@@ -119,7 +119,8 @@ class ShotAims {
 
 // The goalie's spot when the ball is near enough to shoot, for a goalie standing with his body
 // at `body` (+90 or -90, across the goal): of the band min_x <= x <= max_x, |y| <= 7 (0.5 by
-// 0.25 m), the spot with the best worst margin over ShotAims(ball), with small tie-breaks
+// 0.25 m), the spot with the best worst margin over
+// ShotAims(ball), with small tie-breaks
 // (within 0.1 cycle): a better mean margin, nearer the posts' bisector, deeper. Facing one way
 // he steps forward faster than he backs, so the spot lies a little towards his back.
 GuardSpot minimax_guard(const Vec2& ball, double body, const GoalieReachTable& table,
