@@ -17,11 +17,13 @@ rcss::Command face(const world::WorldModel& wm, const Vec2& target) {
   return rcss::cmd::turn(0);
 }
 
-rcss::Command kick_to(const world::WorldModel& wm, const Vec2& target, double speed) {
+rcss::Command kick_to(const world::WorldModel& wm, const Vec2& target, double speed, int max_kicks) {
   const Vec2 vel = geom::polar(speed, geom::dir_deg(target - wm.ball().pos));
   const auto ctx = make_skill_context(wm);
-  if (auto c = skills::kick_to_velocity(ctx, vel)) return *c;
-  if (auto c = skills::fastest_kick(ctx, geom::dir_deg(vel)).first()) return *c;
+  skills::KickOptions opt;
+  opt.max_kicks = std::max(1, max_kicks);
+  if (auto c = skills::kick_to_velocity(ctx, vel, opt)) return *c;
+  if (auto c = skills::fastest_kick(ctx, geom::dir_deg(vel), opt).first()) return *c;
   return rcss::cmd::kick(100, geom::angle_diff_deg(geom::dir_deg(vel), wm.self().body));
 }
 

@@ -17,7 +17,9 @@ std::optional<rcss::Command> go_to(const world::WorldModel& wm, const Vec2& targ
 // still has its body command).
 rcss::Command face(const world::WorldModel& wm, const Vec2& target);
 // Kick so that the ball leaves at `speed` towards `target` (up to three kicks; this cycle's one).
-rcss::Command kick_to(const world::WorldModel& wm, const Vec2& target, double speed);
+// `max_kicks`: the kicks the plan may take (the closest it comes within them, when it cannot
+// reach the velocity).
+rcss::Command kick_to(const world::WorldModel& wm, const Vec2& target, double speed, int max_kicks = 3);
 // The first speed that brings a ball `dist` m away with `arrive` m/s left (capped at `max`).
 double pass_speed(const world::WorldModel& wm, double dist, double arrive = 0.9, double max = 3.0);
 double dash_power(const world::WorldModel& wm, double wanted, bool urgent);

@@ -73,6 +73,7 @@ class TeamDecision {
     double speed = 0.0;
     long last_cycle = -1000;
     int kicks_done = 0;
+    int planned = 0;   // the kicks the plan took when chosen
     int receiver = 0;  // unum of the pass's receiver, 0 for none
   };
   int pass_receiver_ = 0;
