@@ -13,6 +13,10 @@ namespace {
 const Vec2 kTheirGoal(52.5, 0.0);
 constexpr double kLaterKickAccel = 2.3;  // a receiver kicking the ball he has just stopped
 constexpr double kSafeMargin = 4.0;      // cycles of margin when no opponent gets there at all
+// Margin a kick loses per cycle of the ball's travel to its receiver. Measured (10 matches against
+// HELIOS base): kicks the model gave 0.99 or more arrived at 83-86 % as passes to a teammate but
+// at 52-72 % as through balls and kicks into space, which travel longer.
+constexpr double kMarginLossPerCycle = 0.15;
 constexpr double kDribbleLead = 0.4;     // the dribbled ball ends this far ahead of us
 constexpr double kTackleExtra = 0.5;     // a dribble must also stay out of tackle range
 constexpr double kHoldCost = 2.0;        // what holding the ball a cycle gives away
@@ -75,7 +79,9 @@ OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallK
     // Followed for ro.follow cycles after the first arrival: an opponent not found by then is
     // at least that much later.
     const double margin = r.opp >= 0 ? r.opp_cycle - r.mate_cycle : std::min<double>(kSafeMargin, ro.follow + 1);
-    a.chance = margin_probability(margin);
+    // The longer the ball travels, the more the opponents' runs differ from the model's: less
+    // margin for every cycle it takes.
+    a.chance = margin_probability(margin - kMarginLossPerCycle * r.mate_cycle);
     a.next_holder = r.mate;
     a.cycles = r.mate_cycle;
     a.end = r.mate_ball;

@@ -134,6 +134,22 @@ TEST(OnBall, APassThroughAnOpponentsReachIsRejected) {
   EXPECT_GT(a.chance, 0.9);
 }
 
+TEST(OnBall, ALongerBallWithTheSameMarginIsLessSure) {
+  // Nobody near either lane: a short pass and a long one, each to an unmarked teammate. The
+  // long ball gives the opponents more cycles to be where the model did not put them.
+  Scene s(Vec2(0, 0));
+  const int near_mate = s.mate(Vec2(8, 0), 9);
+  const int far_mate = s.mate(Vec2(0, 28), 10);
+  s.opp(Vec2(-30, -30), 4);
+  const OnBallAction short_pass = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(8, 0), 1.3, near_mate);
+  const OnBallAction long_pass = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(0, 28), 2.6, far_mate);
+  ASSERT_EQ(short_pass.next_holder, near_mate);
+  ASSERT_EQ(long_pass.next_holder, far_mate);
+  EXPECT_GT(long_pass.cycles, short_pass.cycles + 5);
+  EXPECT_GT(short_pass.chance, 0.9);
+  EXPECT_LT(long_pass.chance, short_pass.chance - 0.03);
+}
+
 TEST(OnBall, AnUncertainOpponentMakesAMarginalPassUnsafe) {
   // An opponent 6.5 m off the lane: seen this cycle the pass is safe; unseen for a while (his
   // region 4 m wide) he may be nearer the lane, and the same pass is not.
