@@ -1,7 +1,8 @@
 // The goalie in play: catch what the rules allow, move onto a shot's path, come out for a ball
-// he reaches first, and otherwise stand on the bisector of the angle to the posts at a depth set
-// by the ball (goalie_geometry.h). With the ball in his hands: move to the side of the area where
-// a teammate is free and throw it to him within the time allowed.
+// he reaches first, and otherwise guard: near goal the spot with the best worst-case margin
+// against shots at the whole goal mouth, farther on the bisector of the angle to the posts
+// (goalie_geometry.h). With the ball in his hands: move to the side of the area where a teammate
+// is free and throw it to him within the time allowed.
 #pragma once
 
 #include <optional>
