@@ -2,7 +2,8 @@
 # The whole test suite from a fresh Debian machine: installs what is missing, builds with warnings
 # as errors, runs every test with ctest. Tests that need the recorded matches read ../shared/data
 # (or $PARALLAX_SHARED_DATA) and skip, saying so, when it is absent.
-# Then the same suite again built with the address and undefined-behaviour sanitizers (-O1), and
+# Then the same suite (less three long replays) again built with the address and
+# undefined-behaviour sanitizers (-O1), and
 # a brief libFuzzer run of the message parser (scripts/fuzz.sh).
 # PARALLAX_TEST_SANITIZE=0 skips the sanitizer stage, PARALLAX_TEST_FUZZ_SECONDS=0 the fuzz stage
 # (defaults: on, 60 s); the CI runs all three.
@@ -24,9 +25,13 @@ if [ "${PARALLAX_TEST_SANITIZE:-1}" != 0 ]; then
     -DPARALLAX_SANITIZE=ON -DPARALLAX_BENCH=OFF
   cmake --build "$san" -j"$(nproc)" --target parallax_tests parallax_player parallax_coach
   # Any finding fails the test that met it (undefined behaviour too, not only memory errors).
+  # The three long replays of whole recorded matches (about 440 s of sanitized test time, half
+  # the stage) run only in the plain build above; the short replays (the bundled sample, the
+  # gaussian switch) take the same code through the sanitizers.
   (cd "$san" && ASAN_OPTIONS=abort_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1 \
     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    ctest --output-on-failure -j"$(nproc)" --timeout 900)
+    ctest --output-on-failure -j"$(nproc)" --timeout 900 \
+      -E '^(DenoiseReplay\.Match01SubsetMargins|GaussianReplay\.Match01SubsetGaussianMargins|RecordedMessages\.EveryLineOfEveryOclFileParsesWithoutWarning)$')
 fi
 
 fuzz_seconds="${PARALLAX_TEST_FUZZ_SECONDS:-60}"
