@@ -255,9 +255,10 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
 rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem, std::optional<Vec2> shot_from) {
   const auto& g = wm.game();
   const Vec2 ball = shot_from.value_or(wm.ball().pos);
-  const bool urgent = geom::dist(ball, Vec2(-52.5, 0.0)) < kUrgentDistance;
+  const double to_goal = geom::dist(ball, Vec2(kGoalLineX, 0.0));
+  const bool urgent = to_goal < kUrgentDistance;
   const double power = dash_power(wm, urgent ? 100.0 : 60.0, urgent);
-  if (geom::dist(ball, Vec2(-52.5, 0.0)) > MinimaxGuardOptions{}.max_ball_dist) {
+  if (to_goal > MinimaxGuardOptions{}.max_ball_dist) {
     GuardOptions go;
     go.max_depth = kMaxGuardDepth;
     return goalie_move(wm, goalie_guard_point(ball, go), urgent ? 0.4 : 1.0, power);

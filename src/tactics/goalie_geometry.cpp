@@ -118,19 +118,17 @@ GoalieReachTable::GoalieReachTable(const rcss::ServerParams& sp, const rcss::Pla
         s = physics::step_player(sp, type, s, dash);
         s.stamina = sp.stamina_max;  // the table is about speed; stamina is the caller's policy
       }
-      const int cx = static_cast<int>(std::lround(s.pos.x() / kStep));
-      const int cy = static_cast<int>(std::lround(s.pos.y() / kStep));
-      for (int ix = cx - r_cells; ix <= cx + r_cells; ++ix) {
-        if (ix < -kHalfCells || ix > kHalfCells) continue;
-        for (int iy = cy - r_cells; iy <= cy + r_cells; ++iy) {
-          if (iy < -kHalfCells || iy > kHalfCells) continue;
+      const long cx = std::lround(s.pos.x() / kStep), cy = std::lround(s.pos.y() / kStep);
+      for (long ix = cx - r_cells; ix <= cx + r_cells; ++ix) {
+        for (long iy = cy - r_cells; iy <= cy + r_cells; ++iy) {
+          if (!in_table(ix, iy)) continue;
           const Vec2 cell(ix * kStep, iy * kStep);
           const double d_now = geom::dist(cell, s.pos);
           if (d_now > reach) continue;
           double t = n;
           const double d_before = geom::dist(cell, prev);
           if (n > 0 && d_before > reach) t = n - 1 + (d_before - reach) / (d_before - d_now);
-          auto& c = cells_[static_cast<std::size_t>((ix + kHalfCells) * kSide + (iy + kHalfCells))];
+          auto& c = cells_[index(ix, iy)];
           c = std::min(c, static_cast<unsigned short>(std::lround(t * 100.0)));
         }
       }
@@ -141,8 +139,8 @@ GoalieReachTable::GoalieReachTable(const rcss::ServerParams& sp, const rcss::Pla
 double GoalieReachTable::cycles(const Vec2& offset_body) const {
   if (cells_.empty()) return kUnreachable;
   const long ix = std::lround(offset_body.x() / kStep), iy = std::lround(offset_body.y() / kStep);
-  if (ix < -kHalfCells || ix > kHalfCells || iy < -kHalfCells || iy > kHalfCells) return kUnreachable;
-  return cells_[static_cast<std::size_t>((ix + kHalfCells) * kSide + (iy + kHalfCells))] * 0.01;
+  if (!in_table(ix, iy)) return kUnreachable;
+  return cells_[index(ix, iy)] * 0.01;
 }
 
 ShotAims::ShotAims(const Vec2& ball, const MinimaxGuardOptions& opt) {
@@ -192,25 +190,22 @@ GuardSpot minimax_guard(const Vec2& ball, double body, const GoalieReachTable& t
   GuardSpot best;
   best.body = body;
   best.pos = goalie_guard_point(ball);
+  // The whole band at 0.25 m across (a coarse search and a fine one around its best missed
+  // better spots: the margins change by tenths of a cycle from one quarter-metre to the next).
   const double max_x = std::min(opt.max_x, ball.x() - 1.5);
-  auto search = [&](double x0, double x1, double dx, double y0, double y1, double dy) {
-    for (double x = std::max(x0, opt.min_x); x <= std::min(x1, max_x) + 1e-9; x += dx) {
-      for (double y = std::max(y0, -7.0); y <= std::min(y1, 7.0) + 1e-9; y += dy) {
-        const auto m = aims.margins(Vec2(x, y), body, table, best.margin - 0.1);
-        if (m.worst < best.margin - 0.1) continue;  // cannot win
-        const double score = m.worst + 0.03 * std::min(m.mean, m.worst + 3.0) -
-                             0.01 * std::fabs(y - bisector_y) - 0.001 * (x - opt.min_x);
-        if (score > best.score) {
-          best.margin = m.worst;
-          best.score = score;
-          best.pos = Vec2(x, y);
-        }
+  for (double x = opt.min_x; x <= max_x + 1e-9; x += 0.5) {
+    for (double y = -7.0; y <= 7.0 + 1e-9; y += 0.25) {
+      const auto m = aims.margins(Vec2(x, y), body, table, best.margin - 0.1);
+      if (m.worst < best.margin - 0.1) continue;  // cannot win
+      const double score = m.worst + 0.03 * std::min(m.mean, m.worst + 3.0) -
+                           0.01 * std::fabs(y - bisector_y) - 0.001 * (x - opt.min_x);
+      if (score > best.score) {
+        best.margin = m.worst;
+        best.score = score;
+        best.pos = Vec2(x, y);
       }
     }
-  };
-  // The whole band (a coarse search and a fine one around its best missed better spots: the
-  // margins change by tenths of a cycle from one quarter-metre to the next).
-  search(opt.min_x, opt.max_x, 0.5, -7.0, 7.0, 0.25);
+  }
   return best;
 }
 

@@ -77,6 +77,12 @@ class GoalieReachTable {
   static constexpr double kStep = 0.1;
   static constexpr int kHalfCells = 140;  // 14 m each way
   static constexpr int kSide = 2 * kHalfCells + 1;
+  static bool in_table(long ix, long iy) {
+    return ix >= -kHalfCells && ix <= kHalfCells && iy >= -kHalfCells && iy <= kHalfCells;
+  }
+  static std::size_t index(long ix, long iy) {
+    return static_cast<std::size_t>((ix + kHalfCells) * kSide + (iy + kHalfCells));
+  }
   int type_id_ = -1;
   std::vector<unsigned short> cells_;  // hundredths of a cycle
 };
