@@ -143,7 +143,13 @@ Vec2 mark_spot(const MarkOpponent& opp, const Vec2& ball, const MarkingOptions& 
   } else if (goal_dist > 1e-6) {
     const double k = std::clamp((goal_dist - 10.0) / 25.0, 0.0, 1.0);
     const double d = std::min(opt.near_mark + (opt.far_mark - opt.near_mark) * k, goal_dist);
-    spot = opp.pos + to_goal * (d / goal_dist);
+    Vec2 dir = to_goal / goal_dist;
+    if (shooting && ball_dist <= opt.pass_range && ball_dist > 1e-6) {
+      const Vec2 lean = dir + (to_ball / ball_dist) * opt.ball_lean;
+      // Ball straight behind him: the lean nearly cancels the goal side; stay goal-side then.
+      if (lean.norm() > 0.5) dir = lean.normalized();
+    }
+    spot = opp.pos + dir * d;
   }
   spot.x() = std::clamp(spot.x(), kGoalLineX, -kGoalLineX);
   spot.y() = std::clamp(spot.y(), -34.0, 34.0);

@@ -55,6 +55,7 @@ struct MarkingOptions {
   double near_mark = 1.5;    // goal-side distance close to our goal ...
   double far_mark = 2.5;     // ... and far from it
   double lane_mark = 3.0;    // lane mark this far from him towards the ball (at most 0.4 of it)
+  double ball_lean = 1.0;    // in shooting range: weight of the ball's direction in the mark's side
 };
 
 // How dangerous `opp` is, in [0, 1]:
@@ -70,10 +71,13 @@ double danger(const MarkOpponent& opp, const Vec2& ball, const std::vector<Vec2>
               const MarkingOptions& opt = {});
 
 // Where to mark `opp`. Goal side: on the line from him to our goal centre, near_mark..far_mark
-// from him (nearer the closer he is to goal). Pass lane instead when the ball is within
-// lane_range of him and he is not within shoot_dist of our goal: on the segment towards the
-// ball, min(lane_mark, 0.4 L) from him (closer to him than to the ball). Kept on the pitch and
-// out of our goal area (keep_out_of_goal_area, from him).
+// from him (nearer the closer he is to goal). Within shoot_dist of our goal with the ball within
+// pass_range of him, the direction leans towards the ball (goal direction + ball_lean x ball
+// direction, both unit): a cut-back from the byline to him crosses that spot, while goal-side
+// alone left the pass to him open. Pass lane instead when the ball is within lane_range of him
+// and he is not within shoot_dist of our goal: on the segment towards the ball,
+// min(lane_mark, 0.4 L) from him (closer to him than to the ball). Kept on the pitch and out of
+// our goal area (keep_out_of_goal_area, from him).
 Vec2 mark_spot(const MarkOpponent& opp, const Vec2& ball, const MarkingOptions& opt = {});
 
 // For each row of `cost` (all rows the same length), its column in a one-to-one assignment of

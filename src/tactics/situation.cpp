@@ -27,6 +27,9 @@ constexpr int kMaxPressLookahead = 30;
 constexpr double kMovingHolder = 0.3;
 constexpr double kMaxRunAhead = 20.0;  // metres of such a run we look ahead
 constexpr double kGoalLine = 52.5, kTouchLine = 34.0;
+// A defender whose formation place with the ball on the centre spot is this close to the middle
+// is a centre back.
+constexpr double kCentreBackLane = 10.0;
 }  // namespace
 
 double defence_line(const Vec2& ball, double deepest_runner_x, double formation_line_x) {
@@ -66,8 +69,14 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
   return k;
 }
 
+bool wide_near_goal(const Vec2& p) { return p.x() < -32.5 && std::fabs(p.y()) > 12.0; }
+
 PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles,
-                     const PressPlan& previous, const Vec2& run) {
+                     const PressPlan& previous, const Vec2& run, const std::vector<int>& box_keepers) {
+  const bool keep_box = wide_near_goal(holder);
+  auto kept_in_box = [&](int unum) {
+    return keep_box && std::find(box_keepers.begin(), box_keepers.end(), unum) != box_keepers.end();
+  };
   struct Cand {
     int k, unum;
     Vec2 spot;
@@ -82,10 +91,13 @@ PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& 
   auto pick = [&](int keep, int except) {
     const Cand* best = nullptr;
     int best_rank = 0;
-    for (const Cand& x : c) {
-      if (x.unum == except) continue;
-      const int rank = x.k - (x.unum != 0 && x.unum == keep ? kPressKeepCycles : 0);
-      if (!best || rank < best_rank || (rank == best_rank && x.unum < best->unum)) best = &x, best_rank = rank;
+    for (const bool box_keepers_too : {false, true}) {
+      for (const Cand& x : c) {
+        if (x.unum == except || kept_in_box(x.unum) != box_keepers_too) continue;
+        const int rank = x.k - (x.unum != 0 && x.unum == keep ? kPressKeepCycles : 0);
+        if (!best || rank < best_rank || (rank == best_rank && x.unum < best->unum)) best = &x, best_rank = rank;
+      }
+      if (best) break;
     }
     return best;
   };
@@ -158,7 +170,13 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
       const auto& h = wm.opponents()[static_cast<std::size_t>(s.holder_index)];
       if (h.age <= 3) run = h.vel;
     }
-    const PressPlan plan = plan_press(field_players, at, s.their_cycles, before, run);
+    // The centre backs: defenders whose place with the ball on the centre spot is central.
+    std::vector<int> box_keepers;
+    for (int u = 2; u <= 11; ++u)
+      if (formations.role(u) == Role::kDefender &&
+          std::fabs(formations.get(Shape::kNormal).position(u, Vec2::Zero()).y()) < kCentreBackLane)
+        box_keepers.push_back(u);
+    const PressPlan plan = plan_press(field_players, at, s.their_cycles, before, run, box_keepers);
     s.presser = plan.presser;
     s.press_cycles = plan.press_cycles;
     s.press_point = plan.press_point;

@@ -71,8 +71,19 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
 // `previous`: last cycle's plan; its presser and cover keep their tasks unless another is
 // faster by more than kPressKeepCycles (the tasks had flipped between two players every few
 // cycles, and each flip cost a turn).
+// `box_keepers` (our centre backs): with the holder out wide near our goal (wide_near_goal) they
+// neither press nor cover while anyone else can: a wide player goes out and they keep the box.
+// (By the lookahead a centre back is nearly always first: the holder is assumed to dribble at
+// goal, towards him.) Once the holder comes inside, they press like anyone.
 PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles,
-                     const PressPlan& previous = {}, const Vec2& run = Vec2::Zero());
+                     const PressPlan& previous = {}, const Vec2& run = Vec2::Zero(),
+                     const std::vector<int>& box_keepers = {});
+
+// A holder at `p` is out wide near our goal: beyond the goal's width plus a few metres to the
+// side, inside our last 20 m. From there HELIOS crosses or cuts back rather than shoots (g6: 110
+// of 154 goals came after a pass to the shooter, most from the byline; with a centre back out at
+// the corner, pressing or covering, nobody was left at the far post or the penalty spot).
+bool wide_near_goal(const Vec2& p);
 
 // The assignment for this cycle from the world model's picture.
 const Assignment* my_mark(const Situation& s, int unum);

@@ -52,6 +52,30 @@ TEST(PressPlan, LastCyclesPresserKeepsTheTaskUnlessClearlySlower) {
   EXPECT_NE(plan_press(ours, holder, 2, before).presser, 2);
 }
 
+TEST(PressPlan, WithTheHolderOutWideNearOurGoalTheCentreBacksKeepTheBox) {
+  // A winger at our byline; centre back 3 is the nearest, side back 4 a little farther.
+  const Vec2 holder(-49.0, 20.0);
+  const std::vector<std::pair<int, Vec2>> ours{{3, Vec2(-47.0, 12.0)}, {4, Vec2(-42.0, 25.0)},
+                                               {2, Vec2(-46.0, 2.0)}, {7, Vec2(-38.0, 16.0)}};
+  const std::vector<int> centre_backs{2, 3};
+  ASSERT_TRUE(wide_near_goal(holder));
+  ASSERT_EQ(plan_press(ours, holder, 2).presser, 3);  // without the rule the centre back goes
+  const PressPlan plan = plan_press(ours, holder, 2, {}, Vec2::Zero(), centre_backs);
+  EXPECT_TRUE(plan.presser == 4 || plan.presser == 7) << plan.presser;
+  EXPECT_NE(plan.cover, 2);
+  EXPECT_NE(plan.cover, 3);
+  // In front of goal the nearest presses, centre back or not.
+  const Vec2 central(-40.0, 5.0);
+  ASSERT_FALSE(wide_near_goal(central));
+  const std::vector<std::pair<int, Vec2>> near{{3, Vec2(-44.0, 4.0)}, {4, Vec2(-36.0, 20.0)}, {7, Vec2(-32.0, 12.0)}};
+  EXPECT_EQ(plan_press(near, central, 2, {}, Vec2::Zero(), centre_backs).presser, 3);
+  // With only centre backs left, one still presses.
+  const std::vector<std::pair<int, Vec2>> alone{{3, Vec2(-47.0, 12.0)}, {2, Vec2(-46.0, 2.0)}, {4, Vec2(-20.0, 25.0)}};
+  const PressPlan last = plan_press(alone, holder, 2, {}, Vec2::Zero(), centre_backs);
+  EXPECT_EQ(last.presser, 4);
+  EXPECT_EQ(last.cover, 3);
+}
+
 TEST(PressPlan, AMovingHolderIsMetOnHisOwnRun) {
   // A winger running down the touch line (0.8 m a cycle along -x at y = -25), not at our goal.
   const Vec2 holder(-20.0, -25.0), run(-0.8, 0.0);

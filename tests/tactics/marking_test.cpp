@@ -252,9 +252,33 @@ TEST(MarkingSpot, GoalSideBetweenHimAndGoal) {
   // Nearer him the closer he is to our goal.
   EXPECT_LT(geom::dist(mark_spot(opp(9, -40, 0), Vec2(30, 0)), Vec2(-40, 0)),
             geom::dist(mark_spot(opp(9, -10, 0), Vec2(30, 0)), Vec2(-10, 0)));
-  // In a shooting position: goal side even with the ball close.
-  const Vec2 s = mark_spot(opp(9, -42, 4), Vec2(-35, 15));
-  EXPECT_TRUE(on_segment(s, Vec2(-42, 4), goal));
+}
+
+// Distance from p to the segment a-b.
+double to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return geom::dist(p, a + ab * t);
+}
+
+TEST(MarkingSpot, InShootingRangeLeansTowardsTheBallToCutTheCutBack) {
+  const Vec2 goal(-52.5, 0);
+  // An attacker at the far side of our box, the ball with a winger at the byline: the mark
+  // stands between him and both the goal and the ball.
+  const Vec2 pos(-44, -7), ball(-50, 18);
+  MarkingOptions straight;
+  straight.ball_lean = 0.0;
+  const Vec2 goal_side = mark_spot(opp(9, pos.x(), pos.y()), ball, straight);
+  EXPECT_TRUE(on_segment(goal_side, pos, goal));
+  const Vec2 s = mark_spot(opp(9, pos.x(), pos.y()), ball);
+  EXPECT_LT(to_segment(s, ball, pos), to_segment(goal_side, ball, pos) - 0.3) << s.transpose();
+  EXPECT_LT(geom::dist(s, goal), geom::dist(pos, goal));  // still goal-side of him
+  EXPECT_NEAR(geom::dist(s, pos), geom::dist(goal_side, pos), 1e-9);
+  // The ball straight behind him (further from goal on the same line): plain goal side.
+  const Vec2 behind = mark_spot(opp(9, -40, 0), Vec2(-30, 0));
+  EXPECT_TRUE(on_segment(behind, Vec2(-40, 0), goal));
+  // The ball beyond the lane range: plain goal side.
+  EXPECT_TRUE(on_segment(mark_spot(opp(9, -42, 4), Vec2(10, 30)), Vec2(-42, 4), goal));
 }
 
 TEST(MarkingSpot, PassLaneWhenTheBallIsNearAndHeCannotShoot) {
