@@ -72,11 +72,17 @@ std::optional<rcss::Command> turn_neck_to(const SkillContext& ctx, const Vec2& p
   return rcss::cmd::turn_neck(moment);
 }
 
-double sustainable_dash_power(const SkillContext& ctx, double wanted, bool urgent) {
+void StaminaReserve::update(double stamina, double stamina_max) {
+  if (stamina < kReserveOn * stamina_max) recovering_ = true;
+  if (stamina > kReserveOff * stamina_max) recovering_ = false;
+}
+
+double sustainable_dash_power(const SkillContext& ctx, double wanted, bool urgent, bool recovering) {
   const auto& sp = ctx.sp;
   const PlayerState& s = ctx.self;
   double power = std::clamp(wanted, 0.0, sp.max_dash_power);
   const double inc = s.recovery * ctx.type.stamina_inc_max;  // what one cycle gives back
+  if (recovering && !urgent) power = std::min(power, 0.5 * inc);
   // Below recover_dec_thr recovery drops for good: only go there when it matters now.
   const double floor = sp.recover_dec_thr * sp.stamina_max + sp.max_dash_power;
   if (!urgent && s.stamina - power < floor) power = std::clamp(s.stamina - floor + inc, 0.0, power);

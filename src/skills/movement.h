@@ -39,6 +39,23 @@ std::optional<rcss::Command> turn_neck_to(const SkillContext& ctx, const Vec2& p
 // The dash power to use when `wanted` is asked for: full power while stamina is plentiful; never
 // below the recovery threshold (where recovery is lost for the rest of the half) unless
 // `urgent`; and spread the remaining capacity over the cycles left in the half.
-double sustainable_dash_power(const SkillContext& ctx, double wanted, bool urgent = false);
+// `recovering` (StaminaReserve): a dash that is not urgent is held to half of what one cycle
+// gives back, so the stamina climbs back while the moves that can wait wait.
+double sustainable_dash_power(const SkillContext& ctx, double wanted, bool urgent = false,
+                              bool recovering = false);
+
+// When moves that can wait hold back (a hysteresis, like HELIOS base's recover mode): on below
+// kReserveOn of stamina_max, off again above kReserveOff. Matches: our defenders spent 20-50 %
+// of the cycles with the ball in our half within 200 of the recovery threshold, where even an
+// urgent run gets a dash of about 45 (half speed), because positioning ran at full power.
+constexpr double kReserveOn = 0.5, kReserveOff = 0.7;
+class StaminaReserve {
+ public:
+  void update(double stamina, double stamina_max);
+  bool recovering() const { return recovering_; }
+
+ private:
+  bool recovering_ = false;
+};
 
 }  // namespace parallax::skills

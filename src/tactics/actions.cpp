@@ -33,8 +33,8 @@ double pass_speed(const world::WorldModel& wm, double dist, double arrive, doubl
   return std::min(max, arrive + dist * (1.0 - decay));
 }
 
-double dash_power(const world::WorldModel& wm, double wanted, bool urgent) {
-  return skills::sustainable_dash_power(make_skill_context(wm), wanted, urgent);
+double dash_power(const world::WorldModel& wm, double wanted, bool urgent, bool recovering) {
+  return skills::sustainable_dash_power(make_skill_context(wm), wanted, urgent, recovering);
 }
 
 }  // namespace parallax::tactics

@@ -22,6 +22,6 @@ rcss::Command face(const world::WorldModel& wm, const Vec2& target);
 rcss::Command kick_to(const world::WorldModel& wm, const Vec2& target, double speed, int max_kicks = 3);
 // The first speed that brings a ball `dist` m away with `arrive` m/s left (capped at `max`).
 double pass_speed(const world::WorldModel& wm, double dist, double arrive = 0.9, double max = 3.0);
-double dash_power(const world::WorldModel& wm, double wanted, bool urgent);
+double dash_power(const world::WorldModel& wm, double wanted, bool urgent, bool recovering = false);
 
 }  // namespace parallax::tactics

@@ -50,6 +50,10 @@ constexpr int kAnnouncedLead = 2;
 constexpr int kPasserStandDown = 15;
 // The kick skill plans at most three kicks to give the ball its velocity.
 constexpr int kMaxKicks = 3;
+// Positioning far from the spot dashes at this many times a cycle's recovery (76 for the
+// default type); a spot within this share of the distance to the ball counts as reached.
+constexpr double kPositionPowerPerInc = 1.7;
+constexpr double kPositionTolerancePerBallDistance = 0.1;
 }  // namespace
 
 bool TeamDecision::our_kickoff(const world::WorldModel& wm) const {
@@ -150,8 +154,15 @@ std::optional<rcss::Command> TeamDecision::intercept(const world::WorldModel& wm
 
 std::optional<rcss::Command> TeamDecision::position(const world::WorldModel& wm, Vec2 target) {
   const double d = geom::dist(wm.self().pos, target);
-  const double power = dash_power(wm, d > 5.0 ? 100.0 : 60.0, false);
-  if (auto c = go_to(wm, target, 1.0, power)) return c;
+  // Far from his spot about three quarters of full power (as HELIOS base's off-ball moves): the
+  // spot moves with the ball every cycle, and full power on every move had left our defenders
+  // at the recovery threshold when an attack came.
+  const double inc = wm.self().recovery * wm.game().self_type().stamina_inc_max;
+  const double power = dash_power(wm, d > 5.0 ? std::min(100.0, kPositionPowerPerInc * inc) : 60.0, false,
+                                  reserve_.recovering());
+  // Far from the ball a spot within a tenth of the distance to it is close enough.
+  const double tol = std::max(1.0, kPositionTolerancePerBallDistance * geom::dist(wm.self().pos, wm.ball().pos));
+  if (auto c = go_to(wm, target, tol, power)) return c;
   return face(wm, wm.ball().known() ? wm.ball().pos : kTheirGoal);
 }
 
@@ -465,6 +476,7 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
     goalie_mem_.kicker_before_last = goalie_mem_.last_kicker;
     goalie_mem_.last_kicker = Kicker::kTeammate;
   }
+  reserve_.update(wm.self().stamina, g.server().stamina_max);
   std::vector<rcss::Command> out;
   const auto body = body_command(wm);
   if (body) out.push_back(*body);

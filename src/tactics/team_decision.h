@@ -7,6 +7,7 @@
 
 #include "physics/intercept.h"
 #include "rcss/commands.h"
+#include "skills/movement.h"
 #include "tactics/defence.h"
 #include "tactics/formation.h"
 #include "tactics/goalie.h"
@@ -98,6 +99,7 @@ class TeamDecision {
   rcss::PlayMode lock_mode_;
   int last_body_turn_sign_ = 1;
   int neck_scan_ = 1;
+  skills::StaminaReserve reserve_;
   bool conceded_last_goal_ = false;
   int our_penalty_kicks_ = 0;  // shoot-out kicks of ours so far (the current one included)
 };

@@ -218,5 +218,26 @@ TEST(Stamina, PowerKeepsTheRecoveryThreshold) {
   EXPECT_LT(sustainable_dash_power(late, 100), 100.0);
 }
 
+TEST(Stamina, TheReserveHoldsBackMovesThatCanWaitUntilTheStaminaIsBack) {
+  StaminaReserve reserve;
+  reserve.update(6000, 8000);
+  EXPECT_FALSE(reserve.recovering());
+  reserve.update(3900, 8000);  // below half: hold back
+  EXPECT_TRUE(reserve.recovering());
+  reserve.update(5000, 8000);  // climbing, not yet at 70 %
+  EXPECT_TRUE(reserve.recovering());
+  reserve.update(5700, 8000);
+  EXPECT_FALSE(reserve.recovering());
+  // Holding back, a move that can wait dashes at half a cycle's recovery: the stamina climbs
+  // back while he keeps dashing every cycle; an urgent run still gets full power.
+  Sim sim;
+  sim.self.stamina = 3900;
+  EXPECT_DOUBLE_EQ(sustainable_dash_power(sim.ctx(), 100, false, true), 0.5 * sim.type.stamina_inc_max);
+  EXPECT_DOUBLE_EQ(sustainable_dash_power(sim.ctx(), 100, true, true), 100.0);
+  EXPECT_GT(sustainable_dash_power(sim.ctx(), 100, false, false), sim.type.stamina_inc_max);
+  for (int i = 0; i < 100; ++i) sim.step(rcss::cmd::dash(sustainable_dash_power(sim.ctx(), 100, false, true)));
+  EXPECT_GT(sim.self.stamina, 3900 + 100 * 0.4 * sim.type.stamina_inc_max);
+}
+
 }  // namespace
 }  // namespace parallax::skills
