@@ -14,6 +14,7 @@ physics::InterceptResult self_intercept(const SkillContext& ctx, const physics::
 
 // This cycle's body command; nullopt when the ball is already kickable (kick instead) or out of
 // reach (then the caller decides, e.g. go to the ball's resting point).
+// A dash never takes the stamina to the recovery threshold (sustainable_dash_power, urgent).
 std::optional<rcss::Command> intercept(const SkillContext& ctx, const physics::InterceptOptions& opt = {});
 
 }  // namespace parallax::skills

@@ -60,6 +60,34 @@ TEST(Intercept, PredictionEqualsTheCyclesTheSimulatedPlayerNeeds) {
   EXPECT_GE(equal, reached * 97 / 100) << equal << " of " << reached << " exact";
 }
 
+TEST(Intercept, TheChaseKeepsTheRecoveryThreshold) {
+  // A long chase started just above the threshold: the dashes stop short of it, so neither
+  // effort nor recovery is lost, and he still gets there.
+  Sim sim;
+  sim.self.pos = Vec2(0, 0);
+  sim.self.body = 0;
+  sim.self.stamina = 2600;
+  sim.ball.pos = Vec2(12, 0);
+  sim.ball.vel = Vec2(0.4, 0);
+  const double radius = sim.type.kickable_area(sim.sp) - physics::InterceptOptions{}.control_buffer;
+  bool reached = false;
+  for (int n = 0; n < 80 && !reached; ++n) {
+    sim.step(intercept(sim.ctx()));
+    ASSERT_GT(sim.self.stamina, sim.sp.recover_dec_thr * sim.sp.stamina_max) << "cycle " << n;
+    reached = (sim.ball.pos - sim.self.pos).norm() <= radius;
+  }
+  EXPECT_TRUE(reached);
+  EXPECT_DOUBLE_EQ(sim.self.recovery, 1.0);
+  EXPECT_DOUBLE_EQ(sim.self.effort, sim.type.effort_max);
+  // With plenty of stamina the first dash is a full one.
+  Sim fresh;
+  fresh.self.body = 0;
+  fresh.ball.pos = Vec2(12, 0);
+  const auto c = intercept(fresh.ctx());
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->text, rcss::cmd::dash(100).text);
+}
+
 TEST(Intercept, CountsTurnsAndDashes) {
   rcss::ServerParams sp;
   const auto t = rcss::default_player_type(sp);
