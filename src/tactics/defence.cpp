@@ -30,6 +30,12 @@ constexpr int kTakeBallMargin = 1;
 constexpr int kEngageCycles = 2;
 }  // namespace
 
+bool run_hard(const DefenceTarget& t, const Vec2& self) {
+  if (!t.urgent) return false;
+  if (t.task == DefenceTask::kPress) return true;
+  return geom::dist(self, t.pos) > kHardRunDistance || t.pos.x() < self.x() - kHardRunBack;
+}
+
 DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2& home, const Vec2& ball,
                              int my_ball_cycles) {
   DefenceTarget t;

@@ -23,6 +23,15 @@ struct DefenceTarget {
   bool take_ball = false;   // the presser can reach the ball itself: intercept instead
 };
 
+// Whether an urgent task's move from `self` to `target` is run at full effort: the press always;
+// the others when the target is more than kHardRunDistance away or kHardRunBack nearer our
+// goal line than he is (getting back, or catching up with a runner). The small steps that
+// follow a mark or the line as the ball moves go at positioning power: at full power they had
+// kept our defenders at the recovery threshold (a dash of about 45, half speed) for a third of
+// the cycles with the ball in our part of the pitch.
+constexpr double kHardRunDistance = 3.0, kHardRunBack = 1.5;
+bool run_hard(const DefenceTarget& t, const Vec2& self);
+
 // Where `unum` goes while defending, from the cycle's situation; `home` is his formation spot.
 DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2& home, const Vec2& ball,
                              int my_ball_cycles);

@@ -335,7 +335,7 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
       last_marked_ = marked;
     }
     if (d.take_ball) return intercept(wm, my_cycles);
-    return move_to(wm, d.pos, d.urgent);
+    return move_to(wm, d.pos, run_hard(d, wm.self().pos));
   }
   // A teammate has (or is getting) the ball: stand where a pass can reach us, ahead of the
   // formation spot and off the lanes they block; always onside.

@@ -154,5 +154,21 @@ TEST(DefenceTarget, EachTaskItsPlace) {
   EXPECT_DOUBLE_EQ(line.pos.x(), -38.0);
 }
 
+TEST(DefenceTarget, OnlyThePressAndRealRunsGoAtFullEffort) {
+  DefenceTarget t;
+  t.task = DefenceTask::kMark;
+  t.urgent = true;
+  t.pos = Vec2(-40.0, 5.0);
+  EXPECT_FALSE(run_hard(t, Vec2(-40.0, 3.5)));  // a step sideways along with his man
+  EXPECT_FALSE(run_hard(t, Vec2(-41.0, 6.0)));  // a step out
+  EXPECT_TRUE(run_hard(t, Vec2(-38.0, 5.0)));   // 2 m to get back towards our goal
+  EXPECT_TRUE(run_hard(t, Vec2(-40.0, 9.0)));   // 4 m behind his man
+  t.urgent = false;
+  EXPECT_FALSE(run_hard(t, Vec2(-30.0, 9.0)));  // not urgent at all: never
+  t.urgent = true;
+  t.task = DefenceTask::kPress;
+  EXPECT_TRUE(run_hard(t, Vec2(-40.0, 5.5)));   // the press is run hard to the last step
+}
+
 }  // namespace
 }  // namespace parallax::tactics
