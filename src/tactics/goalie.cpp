@@ -88,11 +88,15 @@ Kicker ball_toucher(const world::WorldModel& wm) {
       best = geom::dist(t.pos, ball);
       who = Kicker::kTeammate;
     }
+  const Kicker mate = who;
   for (const auto& o : wm.opponents())
     if (o.age <= 1 && geom::dist(o.pos, ball) < best + 0.3) {  // an opponent close too: his
       best = geom::dist(o.pos, ball);                           // touch makes a catch legal
       who = Kicker::kOpponent;
     }
+  // Both at the ball: the server forgets both kickers (a back pass was called in a match when the
+  // goalie, taking it for the opponent's touch, kicked the ball and then caught it).
+  if (who == Kicker::kOpponent && mate == Kicker::kTeammate) who = Kicker::kBoth;
   return who;
 }
 
@@ -180,9 +184,11 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
     }
   }
   if (wm.ball_kickable()) {
-    // Not catchable (outside the area, a back pass, the ban): clear it high and wide.
+    // Not catchable (outside the area, a back pass, the ban): clear it high and wide, in one
+    // kick. Planned afresh every cycle, a three-kick clearance kept preparing: its first kicks
+    // moved the ball round him towards the goal line, once into our goal.
     const Vec2 wing(std::min(ball.x() + 35.0, 0.0), ball.y() >= 0 ? 32.0 : -32.0);
-    return kick_to(wm, wing, 3.0);
+    return kick_to(wm, wing, 3.0, 1);
   }
   // A shot on its way: onto its path, as early as the reach model allows.
   if (wm.ball().age <= 2 && wm.ball().vel_age <= 3) {

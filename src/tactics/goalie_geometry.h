@@ -185,7 +185,10 @@ std::optional<GoalieSave> plan_save(const rcss::ServerParams& sp, const rcss::Pl
                                     const SaveOptions& opt = {});
 
 // Who kicked (or tackled) the ball; touches without a kick do not count (rcssserver CatchRef).
-enum class Kicker { kNone, kOpponent, kTeammate, kSelf };
+// kBoth: a teammate and an opponent at the ball in the same cycle; the server then forgets both
+// kickers (CatchRef::kickTaken), so a catch is legal, but not after the goalie's own kick that
+// follows (his kick then has no opponent's before it).
+enum class Kicker { kNone, kOpponent, kTeammate, kSelf, kBoth };
 
 struct CatchSituation {
   bool play_on = false;

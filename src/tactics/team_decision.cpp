@@ -494,7 +494,7 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
   } else if (taker_lock_) {
     const Kicker k = ball_toucher(wm);
     const bool same_restart = g.play_mode().kind == PlayModeKind::kPlayOn || g.play_mode() == lock_mode_;
-    if (!same_restart || k == Kicker::kTeammate || k == Kicker::kOpponent) taker_lock_ = false;
+    if (!same_restart || k == Kicker::kTeammate || k == Kicker::kOpponent || k == Kicker::kBoth) taker_lock_ = false;
     if (body && body->kind == rcss::CommandKind::kDash) taker_dashed_ = true;
   }
   for (auto& c : look_commands(wm, body)) out.push_back(std::move(c));

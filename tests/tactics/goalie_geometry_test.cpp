@@ -146,6 +146,10 @@ TEST(GoalieCatch, RulesRefuseOutsideBanAndBackPass) {
   EXPECT_FALSE(catch_allowed(kSp, s));
   s.kicker_before_last = Kicker::kOpponent;
   EXPECT_TRUE(catch_allowed(kSp, s));
+  s.kicker_before_last = Kicker::kBoth;  // his kick after both teams' touch: the server
+  EXPECT_FALSE(catch_allowed(kSp, s));   // forgot the opponent, so this is a back pass
+  s.last_kicker = Kicker::kBoth;  // both teams at the ball, no kicker remembered: legal
+  EXPECT_TRUE(catch_allowed(kSp, s));
   s.last_kicker = Kicker::kNone;
   EXPECT_TRUE(catch_allowed(kSp, s));
   rcss::ServerParams no_back = kSp;
