@@ -100,6 +100,32 @@ Kicker ball_toucher(const world::WorldModel& wm) {
   return who;
 }
 
+std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from) {
+  std::optional<Vec2> best;
+  double best_score = -1e9;
+  for (const auto& t : wm.teammates()) {
+    if (t.age > 4 || t.goalie || t.unum == 1) continue;
+    const double d = geom::dist(t.pos, from);
+    if (d < 8.0 || d > 40.0 || t.pos.x() < -40.0) continue;
+    double room = 15.0;
+    for (const auto& o : wm.opponents()) {
+      if (o.age > 10) continue;
+      // An opponent near the throw's line counts as near him too.
+      const Vec2 on_line = geom::closest_on_segment(o.pos, from, t.pos);
+      const double along = geom::dist(on_line, from) / geom::dist(t.pos, from);
+      const double lane = geom::dist(o.pos, on_line) / std::max(0.3, along);
+      room = std::min({room, geom::dist(o.pos, t.pos), 0.5 * lane});
+    }
+    const double score = room - 0.05 * d + 0.03 * (t.pos.x() + 52.5);
+    if (score > best_score) {
+      best_score = score;
+      best = t.pos;
+    }
+  }
+  if (best && best_score < 3.0) return std::nullopt;  // nobody free enough: clear long instead
+  return best;
+}
+
 std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,
                                               long mode_start_cycle) {
   const auto& g = wm.game();
@@ -128,7 +154,9 @@ std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, Goali
     return face(wm, Vec2(0, 0));
   }
   if (waited < kHoldCycles) return face(wm, Vec2(0, 0));
-  return std::nullopt;  // ready: the restart kick is the caller's
+  if (auto t = free_teammate(wm, ball)) return kick_to(wm, *t, pass_speed(wm, geom::dist(*t, ball), 1.0));
+  const Vec2 wing(-10.0, ball.y() >= 0 ? 30.0 : -30.0);
+  return kick_to(wm, wing, 3.0);
 }
 
 std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,

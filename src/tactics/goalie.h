@@ -46,13 +46,12 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
 rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem,
                            std::optional<Vec2> shot_from = std::nullopt);
 
-// The goalie with the ball in his hands or at a goal kick (our set play inside our area): after
-// a catch one move to the side of the area with more room, to the ball when it is not at his
-// feet, then a wait of kHoldCycles; nullopt when he is ready to kick, which the caller decides
-// like every set-play kick (the chain search). His own throw to the teammate with the most room,
-// or a long clear to the wing, had given the ball back: 31 of 121 goals against in h2 came
-// within 150 cycles of our goal kick or the free kick after a catch.
+// The goalie with the ball in his hands or at a goal kick (our set play inside our area).
 std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,
                                               long mode_start_cycle);
+
+// The teammate to throw to: the one with the most room (distance to the nearest opponent, less
+// for a long throw), in front of our area; nullopt when nobody is seen.
+std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from);
 
 }  // namespace parallax::tactics

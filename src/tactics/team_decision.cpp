@@ -214,7 +214,7 @@ std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel&
     if (g.goalie()) return goalie_guard(wm, goalie_mem_);
     return play_on(wm);
   }
-  if (g.goalie() && goalie_takes) return goalie_restart(wm, mode_start_cycle_);
+  if (g.goalie() && goalie_takes) return goalie_with_ball(wm, goalie_mem_, mode_start_cycle_);
   if (!taker) {
     if (g.goalie()) return goalie_play(wm);
     Vec2 target = shape().position(g.unum(), ball);
@@ -268,13 +268,8 @@ std::optional<rcss::Command> TeamDecision::their_set_play(const world::WorldMode
 std::optional<rcss::Command> TeamDecision::goalie_play(const world::WorldModel& wm) {
   const auto& g = wm.game();
   if (g.our_set_play() && in_our_penalty_area(wm.ball().pos, 0.0))  // goal kick or caught ball
-    return goalie_restart(wm, mode_start_cycle_);
+    return goalie_with_ball(wm, goalie_mem_, mode_start_cycle_);
   return goalie_play_on(wm, situation_, goalie_mem_, events_);
-}
-
-std::optional<rcss::Command> TeamDecision::goalie_restart(const world::WorldModel& wm, long mode_start) {
-  if (auto c = goalie_with_ball(wm, goalie_mem_, mode_start)) return c;
-  return on_ball(wm, true);
 }
 
 std::optional<rcss::Command> TeamDecision::move_to(const world::WorldModel& wm, const Vec2& target, bool urgent) {
@@ -289,7 +284,7 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
     // After his own restart kick he may not touch the ball again (catch included) until
     // someone else has: guard the goal meanwhile.
     if (taker_lock_) {
-      if (!taker_dashed_ && wm.ball_kickable()) return goalie_restart(wm, -1000);
+      if (!taker_dashed_ && wm.ball_kickable()) return goalie_with_ball(wm, goalie_mem_, -1000);
       return goalie_guard(wm, goalie_mem_);
     }
     return goalie_play(wm);

@@ -46,9 +46,6 @@ class TeamDecision {
   std::optional<rcss::Command> on_ball(const world::WorldModel& wm, bool set_play = false);
   std::optional<rcss::Command> position(const world::WorldModel& wm, Vec2 target);
   std::optional<rcss::Command> move_to(const world::WorldModel& wm, const Vec2& target, bool urgent);
-  // The goalie's restart with the ball (goal kick, after a catch): goalie_with_ball, then the
-  // same on-ball decision as every set-play kick.
-  std::optional<rcss::Command> goalie_restart(const world::WorldModel& wm, long mode_start);
   // The view policy's commands for the next see: change_view, turn_neck, change_focus (look.h,
   // view_policy.h); a wide sweep while the ball is lost.
   std::vector<rcss::Command> look_commands(const world::WorldModel& wm, const std::optional<rcss::Command>& body);

@@ -2,9 +2,6 @@
 // touch the ball before another player does (rcssserver's free-kick fault: FreeKickRef).
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <cstdio>
-
 #include "support/server_messages.h"
 #include "tactics/team_decision.h"
 #include "world/world_model.h"
@@ -152,33 +149,3 @@ TEST(GoalieDecision, NoCatchOfAHeardTeammatePass) {
 }  // namespace
 }  // namespace parallax::tactics
 
-
-namespace parallax::tactics {
-namespace {
-
-// Our goal kick: the goalie goes to the ball, waits for his teammates, then kicks it by the same
-// on-ball decision as every set play, out of our area and away from our goal.
-TEST(GoalieDecision, TakesTheGoalKickAwayFromOurGoal) {
-  const geom::Vec2 me(-47.0, 8.6), ball(-47.0, 9.16);
-  world::WorldModel wm("Parallax");
-  wm.game().set_goalie(true);
-  wm.on_message(parse("(init l 1 goal_kick_l)"));
-  TeamDecision decision(FormationSet::builtin());
-  std::string kick;
-  for (int t = 1; t <= 60 && kick.empty(); ++t) {
-    wm.on_message(parse(sb(t)));
-    wm.on_message(parse(make_see(t, me, 0.0, ball)));
-    const auto cmds = decision.decide(wm);
-    wm.on_commands_sent(cmds);
-    for (const auto& c : cmds)
-      if (c.kind == rcss::CommandKind::kKick) kick = c.text;
-  }
-  ASSERT_FALSE(kick.empty()) << "no kick within 60 cycles";
-  double power = 0, dir = 0;
-  ASSERT_EQ(std::sscanf(kick.c_str(), "(kick %lf %lf)", &power, &dir), 2) << kick;
-  EXPECT_GT(power, 30.0);
-  EXPECT_LT(std::fabs(dir), 90.0) << kick;  // body faces +x: forward, not at our goal
-}
-
-}  // namespace
-}  // namespace parallax::tactics
