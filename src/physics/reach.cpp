@@ -70,6 +70,15 @@ ReachPlan simulate_reach(const ServerParams& sp, const PlayerType& type, const P
     plan.cycles = 0;
     return plan;
   }
+  // No step can cover more than the speed cap, nor more than the current speed plus a full dash
+  // or the speed full dashes settle at: beyond that many steps, nothing to simulate. (A live
+  // profile had 40 % of a player's time here: low-power moves to far spots ran all three modes
+  // for the whole horizon before falling back to the greedy step.)
+  const double accel = std::fabs(s0.effort * opt.max_power * type.dash_power_rate);
+  const double step_max =
+      std::min(type.player_speed_max, std::max(s0.vel.norm() + accel, accel / (1.0 - type.player_decay)));
+  const double gap = (s0.pos - target).norm() - opt.tolerance;
+  if (step_max <= 1e-9 || gap > step_max * opt.max_cycles + 1e-6) return plan;
   PlayerState s = s0;
   for (int n = 1; n <= opt.max_cycles; ++n) {
     const PlayerCommand c = reach_command(sp, type, s, target, mode, opt);

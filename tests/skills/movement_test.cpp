@@ -141,6 +141,29 @@ TEST(GoToPoint, NoSideStepForAFewMetresWhereATurnIsFaster) {
   EXPECT_EQ(c->kind, rcss::CommandKind::kTurn);
 }
 
+TEST(GoToPoint, TheHorizonBoundSkipsOnlyWhatCannotBeReached) {
+  // With the horizon cut to n cycles, a target just within reach of n full dashes is still
+  // planned, and one beyond what the speed cap allows in n cycles is not (-1, then the greedy
+  // step); low power shrinks what is within reach.
+  Sim sim;
+  sim.self.body = 0.0;
+  physics::ReachOptions opt;
+  opt.tolerance = 0.5;
+  opt.max_cycles = 12;
+  // Where 12 full dashes straight ahead take him.
+  Sim run = sim;
+  for (int i = 0; i < 12; ++i) run.step(rcss::cmd::dash(100.0));
+  const double reach12 = run.self.pos.x();
+  EXPECT_EQ(physics::plan_reach(sim.sp, sim.type, sim.self, Vec2(reach12, 0.0), opt).cycles, 12);
+  EXPECT_EQ(physics::plan_reach(sim.sp, sim.type, sim.self, Vec2(12 * sim.type.player_speed_max + 1.0, 0.0), opt).cycles, -1);
+  opt.max_power = 20.0;  // the reserve's power: a far spot is out of the horizon
+  EXPECT_EQ(physics::plan_reach(sim.sp, sim.type, sim.self, Vec2(reach12, 0.0), opt).cycles, -1);
+  // ... and go_to_point still heads there.
+  const auto c = go_to_point(sim.ctx(), Vec2(30.0, 0.0), 0.5, 20.0);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->kind, rcss::CommandKind::kDash);
+}
+
 TEST(Stop, OneDashCancelsAModerateVelocity) {
   Sim sim;
   sim.self.vel = Vec2(0.3, 0.1);
