@@ -13,6 +13,14 @@
 namespace parallax::tactics {
 namespace {
 
+// The search with no time limit: its result must not depend on how busy the machine is (under
+// a batch of matches the 2.5 ms budget cut a chain short and a test failed).
+ChainOptions unhurried() {
+  ChainOptions o;
+  o.time_budget_ms = 1e6;
+  return o;
+}
+
 const rcss::ServerParams kSp;
 const rcss::PlayerType kType = rcss::default_player_type(kSp);
 const RunProfile kRun(kSp, kType);
@@ -109,7 +117,7 @@ TEST(OnBall, AnOpenTeammateGetsThePass) {
   s.opp(Vec2(-9.5, -1.8), 10);
   s.opp(Vec2(1.6, -8.2), 3);
   s.opp(Vec2(1.0, -6.0), 2);
-  const ChainResult r = search_chain(s.field, s.root);
+  const ChainResult r = search_chain(s.field, s.root, unhurried());
   ASSERT_FALSE(r.chain.empty());
   const OnBallAction& a = r.chain.front();
   EXPECT_TRUE(a.kind == OnBallKind::kPass || a.kind == OnBallKind::kThrough) << on_ball_kind_name(a.kind);
@@ -169,7 +177,7 @@ TEST(OnBall, AnUnguardedGoalIsShotAt) {
   Scene s(Vec2(38, 3));
   s.mate(Vec2(30, -10), 9);
   s.opp(Vec2(20, 0), 4);  // far behind
-  const ChainResult r = search_chain(s.field, s.root);
+  const ChainResult r = search_chain(s.field, s.root, unhurried());
   ASSERT_FALSE(r.chain.empty());
   EXPECT_EQ(r.chain.front().kind, OnBallKind::kShot);
   EXPECT_GT(r.chain.front().chance, 0.9);
@@ -225,12 +233,12 @@ TEST(OnBall, TheChainFindsPassThenShotWhereNoSingleActionShoots) {
       EXPECT_LT(a.chance, 0.1);
     }
   }
-  ChainOptions one;
+  ChainOptions one = unhurried();
   one.max_depth = 1;
   const ChainResult single = search_chain(s.field, s.root, one);
   ASSERT_EQ(single.chain.size(), 1u);
   EXPECT_NE(single.chain.front().kind, OnBallKind::kShot);
-  const ChainResult chain = search_chain(s.field, s.root);
+  const ChainResult chain = search_chain(s.field, s.root, unhurried());
   ASSERT_GE(chain.chain.size(), 2u);
   EXPECT_TRUE(chain.chain[0].kind == OnBallKind::kPass || chain.chain[0].kind == OnBallKind::kThrough);
   EXPECT_EQ(chain.chain[0].next_holder, m);
