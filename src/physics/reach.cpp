@@ -34,8 +34,11 @@ PlayerCommand reach_command(const ServerParams& sp, const PlayerType& type, cons
   // try a few directions in between and keep the one that ends closest.
   const double aim = mode == ReachMode::kTurnThenDash ? std::clamp(rel, -allowed, allowed) : rel;
   double best_dist = 1e18;
+  double last_dir = 1e9;
   for (double f : {1.0, 0.75, 0.5, 0.25, 0.0}) {
     const double dir = clamp_dash_dir(sp, aim * f);
+    if (dir == last_dir) continue;  // the same dash as the last one tried (a small aim rounds alike)
+    last_dir = dir;
     const Vec2 u = geom::polar(1.0, s.body + dir);
     const double along = std::max(0.0, d.dot(u));  // power to land on the target, not past it
     const double power = std::clamp(dash_power_for_accel(sp, type, s, along, dir), 0.0, opt.max_power);
