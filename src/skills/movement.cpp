@@ -22,6 +22,7 @@ std::optional<rcss::Command> go_to_point(const SkillContext& ctx, const Vec2& ta
   opt.tolerance = tolerance;
   opt.max_power = max_power;
   opt.turn_slack = kGoToTurnSlack;
+  opt.max_cycles = kGoToHorizon;
   const ReachPlan p = plan_reach(ctx.sp, ctx.type, ctx.self, target, opt);
   if (p.cycles == 0) return std::nullopt;
   // Out of range: still head there the forward way.
@@ -36,6 +37,7 @@ int go_to_point_cycles(const SkillContext& ctx, const Vec2& target, double toler
   opt.tolerance = tolerance;
   opt.max_power = max_power;
   opt.turn_slack = kGoToTurnSlack;
+  opt.max_cycles = kGoToHorizon;
   return replanned_reach_cycles(ctx.sp, ctx.type, ctx.self, target, opt);
 }
 

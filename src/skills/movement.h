@@ -13,11 +13,16 @@ namespace parallax::skills {
 // slower (physics::ReachOptions::turn_slack): the points players go to move as they go.
 constexpr int kGoToTurnSlack = 1;
 
+// The cycles go_to_point plans ahead; farther targets get the greedy step (reach_command, kAuto).
+// The spots players go to move every cycle, and a live profile had 40 % of a player's time in
+// these simulations.
+constexpr int kGoToHorizon = 40;
+
 // Body command that moves towards `target`; nullopt when already within `tolerance`.
 // `max_power` caps the dash (see sustainable_dash_power).
 std::optional<rcss::Command> go_to_point(const SkillContext& ctx, const Vec2& target,
                                          double tolerance, double max_power = 100.0);
-// Cycles go_to_point will need (model, no noise); -1 beyond 60 cycles.
+// Cycles go_to_point will need (model, no noise); -1 beyond kGoToHorizon cycles.
 int go_to_point_cycles(const SkillContext& ctx, const Vec2& target, double tolerance,
                        double max_power = 100.0);
 
