@@ -5,8 +5,7 @@
 //             y by its own fractions, within the x range of its role; field players keep out
 //             of the goal area.
 //   defense:  the same 3 m deeper (forwards 6 m), and 15 % closer to the ball's side; defenders
-//             and midfielders goal-side of the ball (goal_side, 2 m more than in normal); near
-//             our goal the back four close the goal's width (close_the_goal), also in normal.
+//             and midfielders goal-side of the ball (goal_side, 2 m more than in normal).
 //   normal:   also goal-side of the ball (goal_side).
 //   offense:  3 m further up (defenders 2 m), the forwards and the full-backs 8 % wider.
 //   set plays: ours like offense (kick-ins and corners bring a midfielder nearer the ball);
@@ -79,21 +78,6 @@ double goal_side(const RoleRule& r, double x, double ball_x, double extra) {
   return std::min(x, std::max(floor, ball_x - gap));
 }
 
-// Near our goal the back four close the goal's width instead of following the ball out wide:
-// with the ball beyond x = -30 (fully from -42) the centre backs and the far full-back stand at
-// 0.6 of their home width plus 0.12 of the ball's y; the full-back on the ball's side still goes
-// out to the winger. Followed as in midfield, a kick-in or a winger at y = 34 took both centre
-// backs to y = 9-19, and the cut-back to the far post (h3-h4: 38 of 128 goals within 150 cycles
-// of their kick-in) found nobody.
-Vec2 close_the_goal(const RoleRule& r, Vec2 p, const Vec2& ball) {
-  if (r.type != Role::kDefender) return p;
-  const double w = std::clamp((-30.0 - ball.x()) / 12.0, 0.0, 1.0);
-  const bool ball_side = (r.home.y() > 0.0) == (ball.y() > 0.0);
-  if (w <= 0.0 || (r.name == std::string("SideBack") && ball_side)) return p;
-  p.y() = (1.0 - w) * p.y() + w * (0.6 * r.home.y() + 0.12 * ball.y());
-  return p;
-}
-
 Vec2 spot(Shape s, int unum, const Vec2& ball) {
   const RoleRule& r = kRoles[unum - 1];
   Vec2 p = normal_spot(r, ball);
@@ -105,11 +89,9 @@ Vec2 spot(Shape s, int unum, const Vec2& ball) {
       p.x() -= r.type == Role::kForward ? 6.0 : 3.0;
       p.y() += 0.15 * (ball.y() - p.y());
       p.x() = goal_side(r, p.x(), ball.x(), 2.0);
-      p = close_the_goal(r, p, ball);
       break;
     case Shape::kNormal:
       p.x() = goal_side(r, p.x(), ball.x(), 0.0);
-      p = close_the_goal(r, p, ball);
       break;
     case Shape::kOffense:
     case Shape::kSetPlayOurs:

@@ -125,26 +125,6 @@ TEST(Formation, DefendersAndMidfieldersStayGoalSideOfTheBallInOurHalf) {
   EXPECT_LT(f.position(3, {-45.0, 25.0}).x(), -44.0);
 }
 
-TEST(Formation, NearOurGoalTheBackFourCloseTheGoalNotTheBallsSide) {
-  // A winger at our byline (or their kick-in there): the centre backs within the goal's width,
-  // the far full-back at the far post, the near full-back out towards the ball.
-  std::string error;
-  const auto set = FormationSet::load_dir(kShipped, error);
-  ASSERT_TRUE(set.has_value()) << error;
-  for (const Shape shape : {Shape::kDefense, Shape::kSetPlayTheirs, Shape::kNormal}) {
-    const Formation& f = set->get(shape);
-    for (const double sign : {1.0, -1.0}) {
-      const Vec2 ball(-46.0, 30.0 * sign);
-      for (const int cb : {2, 3}) EXPECT_LT(std::abs(f.position(cb, ball).y()), 9.0) << "centre back " << cb;
-      const int near_back = sign > 0 ? 5 : 4, far_back = sign > 0 ? 4 : 5;
-      EXPECT_LT(f.position(far_back, ball).y() * sign, -3.0) << "far full-back";
-      EXPECT_GT(f.position(near_back, ball).y() * sign, 15.0) << "near full-back";
-    }
-    // In midfield the line still shifts towards the ball's side.
-    EXPECT_GT(f.position(3, {-10.0, 30.0}).y(), f.position(3, {-10.0, 0.0}).y() + 5.0);
-  }
-}
-
 TEST(Formation, KickOffPositionsAreLegal) {
   const FormationSet set = FormationSet::builtin();
   for (int u = 1; u <= 11; ++u)
