@@ -50,8 +50,6 @@ constexpr int kAnnouncedLead = 2;
 constexpr int kPasserStandDown = 15;
 // The kick skill plans at most three kicks to give the ball its velocity.
 constexpr int kMaxKicks = 3;
-// Their restarts within this distance of our goal are defended like play on's defence.
-constexpr double kSetPlayDefenceDistance = 40.0;
 // Positioning far from the spot dashes at this many times a cycle's recovery (76 for the
 // default type); a spot within this share of the distance to the ball counts as reached.
 constexpr double kPositionPowerPerInc = 1.7;
@@ -264,16 +262,6 @@ std::optional<rcss::Command> TeamDecision::their_set_play(const world::WorldMode
   if (g.play_mode().kind == PlayModeKind::kGoalKick && target.x() > 35.0 &&
       std::fabs(target.y()) < 21.0)
     target.x() = 34.0;
-  // Their restart near our goal: the spots are taken like the defence's (real runs at full
-  // effort, within half a metre), not at positioning power within a tenth of the distance to the
-  // ball (h3-h4: 38 of 128 goals came within 150 cycles of their kick-ins).
-  if (geom::dist(ball, kOurGoal) < kSetPlayDefenceDistance) {
-    DefenceTarget d;
-    d.task = DefenceTask::kZone;
-    d.pos = target;
-    d.urgent = true;
-    return move_to(wm, target, run_hard(d, wm.self().pos));
-  }
   return position(wm, target);
 }
 

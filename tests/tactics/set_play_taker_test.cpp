@@ -149,29 +149,3 @@ TEST(GoalieDecision, NoCatchOfAHeardTeammatePass) {
 }  // namespace
 }  // namespace parallax::tactics
 
-
-namespace parallax::tactics {
-namespace {
-
-// Their kick-in near our goal: a centre back 12 m from his spot runs there at full effort, as in
-// play on's defence, not at positioning power.
-TEST(TheirSetPlay, NearOurGoalTheSpotsAreTakenAtFullEffort) {
-  const geom::Vec2 me(-30.0, 0.0), ball(-40.0, 34.0);
-  world::WorldModel wm("Parallax");
-  wm.on_message(parse("(init l 2 kick_in_r)"));
-  TeamDecision decision(FormationSet::builtin());
-  double best_power = 0.0;
-  for (int t = 1; t <= 4; ++t) {
-    wm.on_message(parse(sb(t)));
-    wm.on_message(parse(make_see(t, me, 180.0, ball)));
-    const auto cmds = decision.decide(wm);
-    for (const auto& c : cmds) {
-      double p = 0.0;
-      if (c.kind == rcss::CommandKind::kDash && std::sscanf(c.text.c_str(), "(dash %lf", &p) == 1) best_power = std::max(best_power, p);
-    }
-  }
-  EXPECT_GT(best_power, 99.0);
-}
-
-}  // namespace
-}  // namespace parallax::tactics
