@@ -176,8 +176,9 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
       if (h.age <= 3) run = h.vel;
     }
     // The centre backs: defenders whose place with the ball on the centre spot is central.
+    // Needed only against a holder out wide near our goal: no formation lookups otherwise.
     std::vector<int> box_keepers;
-    for (int u = 2; u <= 11; ++u)
+    for (int u = 2; u <= 11 && wide_near_goal(at); ++u)
       if (formations.role(u) == Role::kDefender &&
           std::fabs(formations.get(Shape::kNormal).position(u, Vec2::Zero()).y()) < kCentreBackLane)
         box_keepers.push_back(u);
