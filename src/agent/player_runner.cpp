@@ -1,6 +1,7 @@
 #include "agent/player_runner.h"
 
 #include <chrono>
+#include <ctime>
 #include <iostream>
 
 #include "agent/message_recorder.h"
@@ -127,9 +128,17 @@ class PlayerRunner {
     }
   }
 
+  static double process_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+  }
+
   void decide_and_send() {
     clock_.mark_decided();
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_ms();
+    const bool on_ball = agent_.world().ball_kickable();
     const auto cmds = agent_.decide();
     for (const auto& e : agent_.take_events()) std::cerr << "event " << who() << " " << e << "\n";
     // Reference mode: the world model as it decided, against the truth of this cycle.
@@ -144,8 +153,8 @@ class PlayerRunner {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     bool body = false;
     for (const auto& c : cmds) body = body || c.is_body();
-    stats_.on_decision(ms, body,
-                       agent_.world().game().play_mode().kind == rcss::PlayModeKind::kPlayOn);
+    stats_.on_decision(ms, body, agent_.world().game().play_mode().kind == rcss::PlayModeKind::kPlayOn,
+                       process_cpu_ms() - cpu_start, on_ball);
     if (!clock_.synch_mode()) recorder_.record("(think)");  // where we decided, as librcsc logs
     if (!cmds.empty()) session_.send(rcss::join_commands(cmds));
   }

@@ -13,7 +13,11 @@ namespace parallax::agent {
 class RuntimeStats {
  public:
   void on_cycle();
-  void on_decision(double think_ms, bool body_sent, bool play_on);
+  // think_ms is wall time (what the server waits for); cpu_ms the process's CPU time over the
+  // same span (their difference is time spent waiting for a core); on_ball: the ball was
+  // kickable, the cycles the chain search runs.
+  void on_decision(double think_ms, bool body_sent, bool play_on, double cpu_ms = 0.0,
+                   bool on_ball = false);
   void on_parse_failure() { ++parse_failures_; }
   void on_server_error() { ++server_errors_; }
 
@@ -26,6 +30,10 @@ class RuntimeStats {
   // Think-time percentile in milliseconds (0 when nothing was measured).
   double think_percentile(double q) const;
   double think_max() const;
+  double cpu_percentile(double q) const;
+  // Wall think time over the cycles with the ball kickable, and how many there were.
+  double on_ball_percentile(double q) const;
+  long on_ball_decisions() const { return static_cast<long>(on_ball_ms_.size()); }
 
   // Resident set size in kB, from /proc/self (0 where that is unavailable).
   static long current_rss_kb();
@@ -39,7 +47,7 @@ class RuntimeStats {
   long cycles_ = 0, body_commands_ = 0, play_on_decisions_ = 0, play_on_without_body_ = 0;
   long parse_failures_ = 0, server_errors_ = 0;
   long rss_first_kb_ = 0, rss_100_kb_ = 0;
-  std::vector<float> think_ms_;
+  std::vector<float> think_ms_, cpu_ms_, on_ball_ms_;
 };
 
 }  // namespace parallax::agent
