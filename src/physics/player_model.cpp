@@ -30,12 +30,21 @@ double dash_dir_rate(const ServerParams& sp, double dir) {
 namespace {
 
 // One leg's acceleration from the stamina it was granted (Leg::calcDashAccel).
+// `unit`, when given, is polar(1, s.body + leg.dir): mag * unit is polar(mag, ...) exactly.
 Vec2 leg_accel(const ServerParams& sp, const PlayerType& type, const PlayerState& s,
-               const LegDash& leg, double consumed) {
+               const LegDash& leg, double consumed, const Vec2* unit = nullptr) {
   const double power = clamp_dash_power(sp, leg.power < 0.0 ? -consumed : consumed * 2.0);
   const double mag = std::fabs(s.effort * power * dash_dir_rate(sp, leg.dir) * type.dash_power_rate);
-  Vec2 a = geom::polar(mag, s.body + leg.dir);
+  Vec2 a = unit ? Vec2(mag * unit->x(), mag * unit->y()) : geom::polar(mag, s.body + leg.dir);
   return power < 0.0 ? Vec2(-a) : a;
+}
+
+// Stamina taken by a dash of both legs alike (dash_effect's `consumed`).
+double both_legs_consumed(const ServerParams& sp, const PlayerType& type, const PlayerState& s, double power) {
+  const double p = clamp_dash_power(sp, power);
+  const double per_leg = p < 0.0 ? -p : p * 0.5;
+  if (2.0 * per_leg < 1e-5) return 0.0;
+  return std::min(2.0 * per_leg, s.stamina + type.extra_stamina);
 }
 
 }  // namespace
@@ -69,8 +78,9 @@ DashEffect dash_effect(const ServerParams& sp, const PlayerType& type, const Pla
   return dash_effect(sp, type, s, LegDash{power, dir}, LegDash{power, dir});
 }
 
-Vec2 dash_accel(const ServerParams& sp, const PlayerType& type, const PlayerState& s, double power,
-                double dir) {
+namespace {
+Vec2 both_legs_accel(const ServerParams& sp, const PlayerType& type, const PlayerState& s, double power,
+                     double dir, const Vec2* unit) {
   // dash_effect with both legs alike, without the second leg and the rotation it does not
   // need: the planners call this in their inner loops (a live player's profile had a third of
   // its time in dash simulation). The same numbers, bit for bit (physics test).
@@ -78,7 +88,18 @@ Vec2 dash_accel(const ServerParams& sp, const PlayerType& type, const PlayerStat
   const double per_leg = leg.power < 0.0 ? -leg.power : leg.power * 0.5;
   if (2.0 * per_leg < 1e-5) return Vec2::Zero();
   const double total = std::min(2.0 * per_leg, s.stamina + type.extra_stamina);
-  return leg_accel(sp, type, s, leg, total * per_leg / (2.0 * per_leg));
+  return leg_accel(sp, type, s, leg, total * per_leg / (2.0 * per_leg), unit);
+}
+}  // namespace
+
+Vec2 dash_accel(const ServerParams& sp, const PlayerType& type, const PlayerState& s, double power,
+                double dir) {
+  return both_legs_accel(sp, type, s, power, dir, nullptr);
+}
+
+Vec2 dash_accel(const ServerParams& sp, const PlayerType& type, const PlayerState& s, double power,
+                double dir, const Vec2& unit) {
+  return both_legs_accel(sp, type, s, power, dir, &unit);
 }
 
 double dash_power_for_accel(const ServerParams& sp, const PlayerType& type, const PlayerState& s,
@@ -138,9 +159,10 @@ PlayerState step_player(const ServerParams& sp, const PlayerType& type, PlayerSt
                         const PlayerCommand& cmd) {
   Vec2 accel = Vec2::Zero();
   if (cmd.action == BodyAction::kDash) {
-    const DashEffect e = dash_effect(sp, type, s, cmd.power, cmd.dir);
-    accel = e.accel;
-    s.stamina = std::max(0.0, s.stamina - e.consumed);
+    // Both legs alike: dash_effect's acceleration and stamina without its second leg and
+    // rotation (bit for bit; the physics tests compare the two).
+    accel = dash_accel(sp, type, s, cmd.power, cmd.dir);
+    s.stamina = std::max(0.0, s.stamina - both_legs_consumed(sp, type, s, cmd.power));
   } else if (cmd.action == BodyAction::kTurn) {
     s.body = geom::normalize_deg(s.body + turn_angle(sp, type, s.vel, cmd.moment));
   }

@@ -42,6 +42,11 @@ DashEffect dash_effect(const ServerParams& sp, const PlayerType& type, const Pla
 // Acceleration of a full-stamina dash of `power` at `dir` (the planning shortcut).
 Vec2 dash_accel(const ServerParams& sp, const PlayerType& type, const PlayerState& s, double power,
                 double dir = 0.0);
+// The same with the dash's unit vector, polar(1, s.body + clamp_dash_dir(sp, dir)), already at
+// hand (the planners' inner loops have it): the same numbers, bit for bit, without its sine and
+// cosine.
+Vec2 dash_accel(const ServerParams& sp, const PlayerType& type, const PlayerState& s, double power,
+                double dir, const Vec2& unit);
 // The power that yields an acceleration of `accel` along `dir`, unclamped.
 double dash_power_for_accel(const ServerParams& sp, const PlayerType& type, const PlayerState& s,
                             double accel, double dir = 0.0);

@@ -42,7 +42,7 @@ PlayerCommand reach_command(const ServerParams& sp, const PlayerType& type, cons
     const Vec2 u = geom::polar(1.0, s.body + dir);
     const double along = std::max(0.0, d.dot(u));  // power to land on the target, not past it
     const double power = std::clamp(dash_power_for_accel(sp, type, s, along, dir), 0.0, opt.max_power);
-    const Vec2 v1 = velocity_before_noise(sp, type, s.vel, dash_accel(sp, type, s, power, dir));
+    const Vec2 v1 = velocity_before_noise(sp, type, s.vel, dash_accel(sp, type, s, power, dir, u));
     // Arriving now beats everything; otherwise judge by where momentum carries us next cycle,
     // so that a greedy step does not give up speed for aim.
     const Vec2 p1 = s.pos + v1;

@@ -99,6 +99,26 @@ TEST(PlayerModel, DashAccelShortcutEqualsTheTwoLegModel) {
     const Vec2 a = dash_accel(sp, type, s, power, dir), b = dash_effect(sp, type, s, power, dir).accel;
     ASSERT_EQ(a.x(), b.x()) << power << " " << dir;
     ASSERT_EQ(a.y(), b.y()) << power << " " << dir;
+    // With the dash's unit vector at hand (the reach planner's inner loop).
+    const Vec2 c = dash_accel(sp, type, s, power, dir, geom::polar(1.0, s.body + clamp_dash_dir(sp, dir)));
+    ASSERT_EQ(c.x(), b.x()) << power << " " << dir;
+    ASSERT_EQ(c.y(), b.y()) << power << " " << dir;
+    // A simulated step takes the shortcut too: the same state as the two-leg model's.
+    PlayerState want = s;
+    const DashEffect e = dash_effect(sp, type, s, power, dir);
+    want.stamina = std::max(0.0, want.stamina - e.consumed);
+    move_player(sp, type, want, e.accel);
+    update_stamina(sp, type, want);
+    PlayerCommand cmd;
+    cmd.action = BodyAction::kDash;
+    cmd.power = power;
+    cmd.dir = dir;
+    const PlayerState got = step_player(sp, type, s, cmd);
+    ASSERT_EQ(got.pos.x(), want.pos.x());
+    ASSERT_EQ(got.pos.y(), want.pos.y());
+    ASSERT_EQ(got.vel.x(), want.vel.x());
+    ASSERT_EQ(got.stamina, want.stamina) << power;
+    ASSERT_EQ(got.effort, want.effort);
   }
 }
 
