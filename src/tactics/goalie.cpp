@@ -18,6 +18,8 @@ using rcss::PlayModeKind;
 namespace {
 // A catch is tried from this server probability up (a failed try starts the ban all the same).
 constexpr double kMinCatchProbability = 0.7;
+// The goalie's throw (a goal kick, after a catch) arrives at this speed (m/cycle).
+constexpr double kThrowArrive = 1.5;
 // Wait this long with the ball in hand so teammates spread out (the set play times out at 100).
 constexpr int kHoldCycles = 20;
 // Ball within this distance of our goal: the goalie moves at full effort.
@@ -100,30 +102,38 @@ Kicker ball_toucher(const world::WorldModel& wm) {
   return who;
 }
 
-std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from) {
+std::optional<Vec2> free_receiver(const Vec2& from, const std::vector<Vec2>& teammates,
+                                  const std::vector<Vec2>& opponents) {
   std::optional<Vec2> best;
   double best_score = -1e9;
-  for (const auto& t : wm.teammates()) {
-    if (t.age > 4 || t.goalie || t.unum == 1) continue;
-    const double d = geom::dist(t.pos, from);
-    if (d < 8.0 || d > 40.0 || t.pos.x() < -40.0) continue;
+  for (const Vec2& t : teammates) {
+    const double d = geom::dist(t, from);
+    if (d < 8.0 || d > 40.0 || t.x() < -40.0) continue;
     double room = 15.0;
-    for (const auto& o : wm.opponents()) {
-      if (o.age > 10) continue;
+    for (const Vec2& o : opponents) {
       // An opponent near the throw's line counts as near him too.
-      const Vec2 on_line = geom::closest_on_segment(o.pos, from, t.pos);
-      const double along = geom::dist(on_line, from) / geom::dist(t.pos, from);
-      const double lane = geom::dist(o.pos, on_line) / std::max(0.3, along);
-      room = std::min({room, geom::dist(o.pos, t.pos), 0.5 * lane});
+      const Vec2 on_line = geom::closest_on_segment(o, from, t);
+      const double along = geom::dist(on_line, from) / d;
+      const double lane = geom::dist(o, on_line) / std::max(0.3, along);
+      room = std::min({room, geom::dist(o, t), 0.5 * lane});
     }
-    const double score = room - 0.05 * d + 0.03 * (t.pos.x() + 52.5);
+    if (room < kThrowRoom) continue;
+    const double score = room - 0.05 * d + 0.03 * (t.x() + 52.5);
     if (score > best_score) {
       best_score = score;
-      best = t.pos;
+      best = t;
     }
   }
-  if (best && best_score < 3.0) return std::nullopt;  // nobody free enough: clear long instead
   return best;
+}
+
+std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from) {
+  std::vector<Vec2> mates, opps;
+  for (const auto& t : wm.teammates())
+    if (t.age <= 4 && !t.goalie && t.unum != 1) mates.push_back(t.pos);
+  for (const auto& o : wm.opponents())
+    if (o.age <= 10) opps.push_back(o.pos);
+  return free_receiver(from, mates, opps);
 }
 
 std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,
@@ -154,9 +164,24 @@ std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, Goali
     return face(wm, Vec2(0, 0));
   }
   if (waited < kHoldCycles) return face(wm, Vec2(0, 0));
-  if (auto t = free_teammate(wm, ball)) return kick_to(wm, *t, pass_speed(wm, geom::dist(*t, ball), 1.0));
+  if (auto t = free_teammate(wm, ball)) return kick_to(wm, *t, pass_speed(wm, geom::dist(*t, ball), kThrowArrive));
   const Vec2 wing(-10.0, ball.y() >= 0 ? 30.0 : -30.0);
   return kick_to(wm, wing, 3.0);
+}
+
+physics::InterceptResult catch_intercept(const rcss::ServerParams& sp, const rcss::PlayerType& type,
+                                         const physics::PlayerState& self, const std::vector<Vec2>& path,
+                                         const CatchSituation& cs) {
+  physics::InterceptResult none;
+  const double radius = catch_radius(sp, type, kMinCatchProbability);
+  if (radius <= 0.0 || path.empty()) return none;
+  physics::InterceptOptions opt;
+  opt.control_buffer = 0.0;
+  const physics::InterceptResult r = physics::intercept(sp, type, self, path, opt, radius);
+  if (r.cycles < 0) return none;
+  CatchSituation at = cs;
+  at.ball = r.ball_pos;
+  return catch_allowed(sp, at, 0.3) ? r : none;
 }
 
 std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
@@ -241,9 +266,22 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
     // every other cycle left him turning between the ball and his spot).
     const bool going = mem.last_chase == now - 1;
     const int lead = going ? 0 : 2;
-    const bool first = mine.cycles >= 0 && (s.their_cycles < 0 || mine.cycles + lead <= s.their_cycles) &&
-                       (s.our_cycles < 0 || mine.cycles <= s.our_cycles);
-    const Vec2 at = mine.ball_pos;
+    // With his hands he reaches farther: a ball crossing the area within his catch radius.
+    const physics::InterceptResult hands = catch_intercept(sp, type, self_state(wm), s.table.path(), cs);
+    const bool by_hand = hands.cycles >= 0 && (mine.cycles < 0 || hands.cycles < mine.cycles);
+    const int my_cycles = by_hand ? hands.cycles : mine.cycles;
+    const bool first = my_cycles >= 0 && (s.their_cycles < 0 || my_cycles + lead <= s.their_cycles) &&
+                       (s.our_cycles < 0 || my_cycles <= s.our_cycles);
+    const Vec2 at = by_hand ? hands.ball_pos : mine.ball_pos;
+    if (first && by_hand) {
+      if (!going)
+        events.push_back("chase time " + std::to_string(g.time()) + " by hand " + std::to_string(my_cycles) +
+                         " theirs " + std::to_string(s.their_cycles) + " ours " + std::to_string(s.our_cycles));
+      mem.last_chase = now;
+      // The race's own first step (it plans to be within the catch radius at `at`).
+      if (hands.first.action != physics::BodyAction::kNone) return skills::to_command(hands.first);
+      return goalie_move(wm, at, 0.3, 100.0);
+    }
     if (first && at.x() < -34.0 && std::fabs(at.y()) < 22.0) {
       if (auto c = skills::intercept(make_skill_context(wm))) {
         if (!going)

@@ -34,6 +34,15 @@ struct GoalieMemory {
 // rule needs to know whether a teammate kicked it to the goalie.
 Kicker ball_toucher(const world::WorldModel& wm);
 
+// The goalie's own race to a ball on `path` with his catch reach (the intercept table races
+// everyone, him too, with the kickable area): the first cycle he can be within the catch radius
+// of probability kMinCatchProbability (0.7), when a catch is legal where the ball is then (`cs`
+// with the ball there: inside our area, no ban, no back pass); cycles -1 otherwise. A pass across our
+// goal mouth 2-3 m in front of him had gone by, to an opponent who shot.
+physics::InterceptResult catch_intercept(const rcss::ServerParams& sp, const rcss::PlayerType& type,
+                                         const physics::PlayerState& self, const std::vector<Vec2>& path,
+                                         const CatchSituation& cs);
+
 // The goalie's command in play_on.
 std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
                                             GoalieMemory& mem, std::vector<std::string>& events);
@@ -50,8 +59,18 @@ rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem,
 std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,
                                               long mode_start_cycle);
 
-// The teammate to throw to: the one with the most room (distance to the nearest opponent, less
-// for a long throw), in front of our area; nullopt when nobody is seen.
+// The teammate to throw to (a goal kick, after a catch): the one with the most room (the
+// distance to the nearest opponent, or half an opponent's distance from the throw's line scaled
+// by how far along it he stands), less for a long throw, 8-40 m away and in front of our area;
+// nullopt when nobody has kThrowRoom: then the goalie kicks long at the wing. An opponent near
+// the receiver counts at half his distance (the lane term at the line's end), so 4.5 asks for
+// about 9 m. In 6 matches (i0) HELIOS won 34 of the goalie's kicks in our third, short throws
+// of 1.2-1.8 m a cycle at goal kicks among them, and scored after 42 % of them (a score of 3
+// was enough then, an opponent about 6 m away).
+constexpr double kThrowRoom = 4.5;
+std::optional<Vec2> free_receiver(const Vec2& from, const std::vector<Vec2>& teammates,
+                                  const std::vector<Vec2>& opponents);
+// The same from the world model (teammates seen within 4 cycles, opponents within 10).
 std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from);
 
 }  // namespace parallax::tactics

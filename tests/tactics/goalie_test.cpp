@@ -44,5 +44,55 @@ TEST(GoalieClear, ABallHeMayNotCatchIsClearedInOneKickAtTheWing) {
   EXPECT_NEAR(power, 100.0, 1e-6);
 }
 
+TEST(GoalieCatchRace, APassAcrossTheGoalMouthInFrontOfHimIsHisByHand) {
+  // After a match (i0, cycle 1166): a pass from the by-line at y = 12.6 across our goal mouth at
+  // 2.5 m a cycle went 3 m in front of the goalie to an opponent who shot. Here it passes 2.5 m
+  // in front of him: with the kickable area he never gets it, with his catch radius in 3 cycles.
+  const rcss::ServerParams sp;
+  const rcss::PlayerType type = rcss::default_player_type(sp);
+  physics::PlayerState me;
+  me.pos = Vec2(-51.2, 6.2);
+  me.body = -90.0;  // facing across the goal, the way the ball goes
+  const auto path = physics::ball_path(sp, physics::BallState{Vec2(-49.6, 12.6), Vec2(0.28, -2.5)}, 30);
+  const auto kick = physics::intercept(sp, type, me, path, physics::InterceptOptions{}, 0.0);
+  CatchSituation cs;
+  cs.play_on = true;
+  cs.last_kicker = Kicker::kOpponent;
+  const auto hands = catch_intercept(sp, type, me, path, cs);
+  ASSERT_GE(hands.cycles, 0);
+  EXPECT_TRUE(kick.cycles < 0 || hands.cycles < kick.cycles) << kick.cycles << " " << hands.cycles;
+  EXPECT_LE(hands.cycles, 4);
+  EXPECT_TRUE(ball_in_our_penalty_area(sp, hands.ball_pos));
+  EXPECT_LE(geom::dist(hands.ball_pos, me.pos), 5.0);
+  // A teammate's pass (a back pass): no race by hand.
+  cs.last_kicker = Kicker::kTeammate;
+  EXPECT_LT(catch_intercept(sp, type, me, path, cs).cycles, 0);
+  // Out of the area (the same pass 20 m upfield): none either.
+  cs.last_kicker = Kicker::kOpponent;
+  const auto far = physics::ball_path(sp, physics::BallState{Vec2(-29.6, 12.6), Vec2(0.28, -2.5)}, 30);
+  physics::PlayerState upfield = me;
+  upfield.pos = Vec2(-31.8, 6.2);
+  EXPECT_LT(catch_intercept(sp, type, upfield, far, cs).cycles, 0);
+}
+
+TEST(GoalieThrow, OnlyARealFreeTeammateGetsTheThrow) {
+  const Vec2 from(-47.0, 9.2);  // a goal kick
+  // A centre back 12 m away with an opponent 5 m from him: not free (a match's goal kicks of
+  // 1.4 m a cycle to such a teammate were won by HELIOS).
+  EXPECT_FALSE(free_receiver(from, {Vec2(-37.0, 16.0)}, {Vec2(-33.0, 19.0)}));
+  // The same with the opponent 10 m off him and off the line: free.
+  const auto t = free_receiver(from, {Vec2(-37.0, 16.0)}, {Vec2(-28.0, 21.0)});
+  ASSERT_TRUE(t);
+  EXPECT_NEAR(t->x(), -37.0, 1e-9);
+  // An opponent standing on the throw's line blocks it even when far from the receiver.
+  EXPECT_FALSE(free_receiver(from, {Vec2(-27.0, 9.2)}, {Vec2(-40.0, 9.5)}));
+  // Of two free ones, the one with more room.
+  const auto b = free_receiver(from, {Vec2(-37.0, 16.0), Vec2(-35.0, -5.0)}, {Vec2(-28.0, 21.0)});
+  ASSERT_TRUE(b);
+  EXPECT_NEAR(b->y(), -5.0, 1e-9);
+  // Nobody within 8-40 m in front of our area.
+  EXPECT_FALSE(free_receiver(from, {Vec2(-44.0, 12.0), Vec2(-2.0, 0.0)}, {}));
+}
+
 }  // namespace
 }  // namespace parallax::tactics
