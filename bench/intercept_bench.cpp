@@ -66,4 +66,21 @@ void BM_InterceptTable22(benchmark::State& state) {
 }
 BENCHMARK(BM_InterceptTable22)->Unit(benchmark::kMicrosecond);
 
+// As the decision runs it: only the opponents who may be the fastest raced.
+void BM_InterceptTable22FastestOpponent(benchmark::State& state) {
+  const rcss::ServerParams sp;
+  const auto types = make_types(sp);
+  const auto scenes = make_scenes(types, 64);
+  physics::InterceptTable table;
+  physics::InterceptOptions opt;
+  opt.fastest_opponent_only = true;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Scene& s = scenes[k++ % scenes.size()];
+    table.update(sp, s.ball, s.players, opt);
+    benchmark::DoNotOptimize(table.opponent_cycles());
+  }
+}
+BENCHMARK(BM_InterceptTable22FastestOpponent)->Unit(benchmark::kMicrosecond);
+
 }  // namespace

@@ -14,6 +14,10 @@ struct InterceptOptions {
   int max_cycles = 50;
   double control_buffer = 0.055;  // stay this far inside the kickable area (noise margin)
   double max_power = 100.0;
+  // InterceptTable: race only the opponents who may be the fastest one (the decision uses no
+  // other opponent's result); the others are left `raced = false`. The fastest opponent, his
+  // result and every teammate's are the same as with all raced.
+  bool fastest_opponent_only = false;
 };
 
 struct InterceptResult {
@@ -23,6 +27,7 @@ struct InterceptResult {
   ReachMode mode = ReachMode::kTurnThenDash;
   Vec2 ball_pos = Vec2::Zero();  // where the ball is when he gets it
   PlayerCommand first;           // the plan's command for this cycle
+  bool raced = true;             // false: skipped by InterceptOptions::fastest_opponent_only
 };
 
 // Ball positions at cycles 0..n (noise-free).
@@ -31,6 +36,13 @@ std::vector<Vec2> ball_path(const ServerParams& sp, const BallState& ball, int n
 // One player. `reach` overrides the control radius (e.g. a goalie's catch reach); <= 0 means
 // the type's kickable area.
 InterceptResult intercept(const ServerParams& sp, const PlayerType& type, const PlayerState& s,
+                          const std::vector<Vec2>& path, const InterceptOptions& opt = {},
+                          double reach = 0.0);
+
+// A lower bound on intercept()'s cycles, cheaply: the first cycle at which a straight run
+// from rest beyond his drift could cover the distance; -1 when none within max_cycles (then
+// intercept() finds none either).
+int intercept_lower_bound(const ServerParams& sp, const PlayerType& type, const PlayerState& s,
                           const std::vector<Vec2>& path, const InterceptOptions& opt = {},
                           double reach = 0.0);
 

@@ -127,7 +127,10 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
   const auto& g = wm.game();
   Situation s;
   s.rows = intercept_players(wm);
-  s.table.update(g.server(), physics::BallState{wm.ball().pos, wm.ball().vel}, s.rows);
+  // Only the fastest opponent's race matters to the decision (every teammate's is used).
+  physics::InterceptOptions io;
+  io.fastest_opponent_only = true;
+  s.table.update(g.server(), physics::BallState{wm.ball().pos, wm.ball().vel}, s.rows, io);
   const auto& res = s.table.results();
   for (std::size_t i = 0; i < s.rows.size(); ++i) {
     const auto& r = s.rows[i];

@@ -133,5 +133,58 @@ TEST(InterceptTable, FindsTheFastestOfEachSide) {
   EXPECT_EQ(physics::fastest_type(sp, types).id, 1);
 }
 
+// Racing only the opponents who may be the fastest gives the same fastest opponent, the same
+// result for him and for every teammate as racing all 22, over random scenes with moving
+// players, several player types, ties between clones and slow and fast balls.
+TEST(InterceptTable, FastestOpponentOnlyMatchesTheFullRace) {
+  rcss::ServerParams sp;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<rcss::PlayerType> types(6, rcss::default_player_type(sp));
+  for (int i = 1; i < 6; ++i) {
+    types[i].id = i;
+    types[i].player_decay = 0.3 + 0.2 * u(rng);
+    types[i].dash_power_rate = 0.005 + 0.002 * u(rng);
+    types[i].kickable_margin = 0.6 + 0.2 * u(rng);
+  }
+  int skipped = 0, compared = 0;
+  for (int scene = 0; scene < 400; ++scene) {
+    std::vector<physics::InterceptPlayer> players;
+    for (int i = 0; i < 22; ++i) {
+      physics::InterceptPlayer p;
+      p.state.pos = Vec2(-50 + 100 * u(rng), -32 + 64 * u(rng));
+      p.state.vel = geom::polar(1.05 * u(rng), 360 * u(rng));  // up to full speed, any way
+      p.state.body = -180 + 360 * u(rng);
+      p.type = &types[static_cast<std::size_t>(i % 6)];
+      p.teammate = i < 11;
+      p.self = i == 3;
+      players.push_back(p);
+    }
+    if (scene % 5 == 0) players[15] = players[14];  // a tie: the first in order wins
+    const physics::BallState ball{Vec2(-40 + 80 * u(rng), -25 + 50 * u(rng)), geom::polar(3.0 * u(rng), 360 * u(rng))};
+    physics::InterceptTable all, pruned;
+    all.update(sp, ball, players);
+    physics::InterceptOptions opt;
+    opt.fastest_opponent_only = true;
+    pruned.update(sp, ball, players, opt);
+    ASSERT_EQ(pruned.fastest_opponent(), all.fastest_opponent()) << "scene " << scene;
+    ASSERT_EQ(pruned.opponent_cycles(), all.opponent_cycles()) << "scene " << scene;
+    ASSERT_EQ(pruned.fastest_teammate(), all.fastest_teammate());
+    for (std::size_t i = 0; i < players.size(); ++i) {
+      if (players[i].teammate) {
+        ASSERT_EQ(pruned.results()[i].cycles, all.results()[i].cycles);
+      } else if (pruned.results()[i].raced) {
+        ASSERT_EQ(pruned.results()[i].cycles, all.results()[i].cycles);
+        ++compared;
+      } else {
+        ++skipped;
+        // A skipped opponent is never sooner than the fastest.
+        ASSERT_TRUE(all.results()[i].cycles < 0 || all.results()[i].cycles >= all.opponent_cycles());
+      }
+    }
+  }
+  EXPECT_GT(skipped, compared);  // most opponents need no race
+}
+
 }  // namespace
 }  // namespace parallax::skills
