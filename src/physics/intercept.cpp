@@ -128,7 +128,7 @@ void InterceptTable::update(const ServerParams& sp, const BallState& ball,
     if (p.self) self_ = static_cast<int>(i);
     if (opt.fastest_opponent_only && !p.teammate && !p.self) {
       const int lb = intercept_lower_bound(sp, p.type ? *p.type : fallback, p.state, path_, opt, p.reach);
-      results_[i].raced = lb >= 0;  // no bound: no reach within max_cycles, as a race would find
+      // No bound: no reach within max_cycles (cycles -1), exactly what his race would find.
       if (lb >= 0) opponents.emplace_back(lb, i);
       continue;
     }
