@@ -3,7 +3,7 @@
 # as errors, runs every test with ctest. Tests that need the recorded matches read ../shared/data
 # (or $PARALLAX_SHARED_DATA) and skip, saying so, when it is absent.
 # Then the same suite (less three long replays) again built with the address and
-# undefined-behaviour sanitizers (-O1), and
+# undefined-behaviour sanitizers (-O1, -g1: line tables for the reports, less to compile), and
 # a brief libFuzzer run of the message parser (scripts/fuzz.sh).
 # PARALLAX_TEST_SANITIZE=0 skips the sanitizer stage, PARALLAX_TEST_FUZZ_SECONDS=0 the fuzz stage
 # (defaults: on, 60 s); the CI runs all three.
@@ -21,7 +21,7 @@ cmake --build "$build" -j"$(nproc)"
 if [ "${PARALLAX_TEST_SANITIZE:-1}" != 0 ]; then
   stage "sanitizer build (address, undefined) and test"
   san="${PARALLAX_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
-  cmake -S "$root" -B "$san" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  cmake -S "$root" -B "$san" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
     -DPARALLAX_SANITIZE=ON -DPARALLAX_BENCH=OFF
   cmake --build "$san" -j"$(nproc)" --target parallax_tests parallax_player parallax_coach
   # Any finding fails the test that met it (undefined behaviour too, not only memory errors).
