@@ -174,7 +174,11 @@ physics::InterceptResult catch_intercept(const rcss::ServerParams& sp, const rcs
                                          const CatchSituation& cs) {
   physics::InterceptResult none;
   const double radius = catch_radius(sp, type, kMinCatchProbability);
-  if (radius <= 0.0 || path.empty()) return none;
+  if (radius <= 0.0) return none;
+  // The race ends at a point of the path, and a catch is legal only inside the area: a path
+  // that never enters it needs no race (most cycles, with the ball upfield).
+  if (std::none_of(path.begin(), path.end(), [&](const Vec2& p) { return ball_in_our_penalty_area(sp, p, 0.3); }))
+    return none;
   physics::InterceptOptions opt;
   opt.control_buffer = 0.0;
   const physics::InterceptResult r = physics::intercept(sp, type, self, path, opt, radius);

@@ -181,10 +181,11 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
     // The centre backs: defenders whose place with the ball on the centre spot is central.
     // Needed only against a holder out wide near our goal: no formation lookups otherwise.
     std::vector<int> box_keepers;
-    for (int u = 2; u <= 11 && wide_near_goal(at); ++u)
-      if (formations.role(u) == Role::kDefender &&
-          std::fabs(formations.get(Shape::kNormal).position(u, Vec2::Zero()).y()) < kCentreBackLane)
-        box_keepers.push_back(u);
+    if (wide_near_goal(at))
+      for (int u = 2; u <= 11; ++u)
+        if (formations.role(u) == Role::kDefender &&
+            std::fabs(formations.get(Shape::kNormal).position(u, Vec2::Zero()).y()) < kCentreBackLane)
+          box_keepers.push_back(u);
     const PressPlan plan = plan_press(field_players, at, s.their_cycles, before, run, box_keepers);
     s.presser = plan.presser;
     s.press_cycles = plan.press_cycles;
