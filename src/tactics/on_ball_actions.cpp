@@ -20,6 +20,7 @@ constexpr double kMarginLossPerCycle = 0.15;
 constexpr double kDribbleLead = 0.4;     // the dribbled ball ends this far ahead of us
 constexpr double kTackleExtra = 0.5;     // a dribble must also stay out of tackle range
 constexpr double kHoldCost = 2.0;        // what holding the ball a cycle gives away
+constexpr double kGoalHalfWidth = 7.5;   // half the goal's width (7.01) and a ball's noise beyond
 
 bool in_pitch(const Vec2& p, double margin) {
   return std::fabs(p.x()) < 52.5 - margin && std::fabs(p.y()) < 34.0 - margin;
@@ -32,6 +33,11 @@ Vec2 clamp_to_pitch(const Vec2& p) {
 // What a lost ball is worth to us: where they get it, or the restart after it went out.
 double loss_value(const Vec2& at, bool out) {
   if (out && at.x() > 52.0) return FieldValue::theirs(Vec2(36.0, at.y()));  // their goal kick
+  // Over our goal line: between the posts a goal against, else their corner kick.
+  if (out && at.x() < -52.0) {
+    if (std::fabs(at.y()) < kGoalHalfWidth) return -FieldValue::kGoal;
+    return FieldValue::theirs(Vec2(-52.5, std::copysign(34.0, at.y())));
+  }
   return FieldValue::theirs(clamp_to_pitch(at));
 }
 
@@ -61,8 +67,10 @@ RaceField grown_field(const RaceField& field, int elapsed, double growth, double
 
 namespace {
 
+// `after_touch`: the race starts a cycle on, with the ball already on its way: nobody can play it
+// off the touch in the cycle it is touched (a tackle on a ball the opponent holds).
 OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallKind kind, const Vec2& target,
-                       double speed, int kicks, int receiver) {
+                       double speed, int kicks, int receiver, bool after_touch = false) {
   OnBallAction a;
   a.kind = kind;
   a.target = target;
@@ -73,7 +81,10 @@ OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallK
   RaceOptions ro;
   ro.delay = a.kicks - 1 + later_delay(state);
   ro.skip = state.holder;
-  const RaceResult r = race(field, state.ball, geom::polar(speed, dir), ro);
+  const Vec2 vel = geom::polar(speed, dir);
+  if (after_touch) ++ro.delay;
+  const RaceResult r = after_touch ? race(field, state.ball + vel, vel * field.sp->ball_decay, ro)
+                                   : race(field, state.ball, vel, ro);
   const bool out = r.opp < 0 && r.out_cycle >= 0 && (r.mate < 0 || r.out_cycle < r.mate_cycle);
   if (r.mate >= 0) {
     // Followed for ro.follow cycles after the first arrival: an opponent not found by then is
@@ -112,6 +123,13 @@ OnBallAction evaluate_kick(const RaceField& field, const HolderState& state, OnB
   if (one < 1.0) return two;
   OnBallAction single = kick_with(field, state, kind, target, one, 1, receiver);
   return single.value > two.value ? single : two;
+}
+
+OnBallAction evaluate_touch(const RaceField& field, const HolderState& state, OnBallKind kind, const Vec2& vel,
+                            int receiver) {
+  const double speed = vel.norm();
+  const Vec2 target = state.ball + (speed > 1e-9 ? Vec2(vel / speed) : Vec2(1.0, 0.0));
+  return kick_with(field, state, kind, target, speed, 1, receiver, true);
 }
 
 OnBallAction evaluate_dribble(const RaceField& field, const HolderState& state, double dir, int dash_cycles) {

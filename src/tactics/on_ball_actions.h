@@ -65,6 +65,10 @@ std::vector<OnBallAction> generate_actions(const RaceField& field, const HolderS
 // The single evaluations (exposed for tests and the benchmark).
 OnBallAction evaluate_kick(const RaceField& field, const HolderState& state, OnBallKind kind,
                            const Vec2& target, double speed, int receiver);
+// A ball that leaves the holder with velocity `vel` in one touch now (a tackle, say), raced from
+// the next cycle on: nobody else plays it in the cycle it is touched.
+OnBallAction evaluate_touch(const RaceField& field, const HolderState& state, OnBallKind kind, const Vec2& vel,
+                            int receiver);
 OnBallAction evaluate_dribble(const RaceField& field, const HolderState& state, double dir, int dash_cycles);
 OnBallAction evaluate_shot(const RaceField& field, const HolderState& state, double goal_y);
 OnBallAction evaluate_hold(const RaceField& field, const HolderState& state);

@@ -16,6 +16,7 @@
 #include "tactics/play_mode_task.h"
 #include "tactics/skill_bridge.h"
 #include "tactics/support.h"
+#include "tactics/tackle.h"
 
 namespace parallax::tactics {
 
@@ -116,7 +117,7 @@ bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel) 
   return away.norm() < kKickerRadius && ball_vel.norm() > kKickerBallSpeed && ball_vel.dot(away) > 0.0;
 }
 
-std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) const {
+std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) {
   const auto& g = wm.game();
   const auto& sp = g.server();
   if (wm.ball().age > 1) return std::nullopt;
@@ -135,10 +136,17 @@ std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) c
   // In our third an opponent on the ball is about to shoot: a riskier tackle is worth it.
   const double max_fail = b.x() < -17.5 ? 0.4 : 0.3;
   if (fail > max_fail) return std::nullopt;
-  // Towards their goal when the tackle angle allows, else sideways away from our goal.
-  const double goal_dir = geom::dir_deg(Vec2(52.5, 0.0) - wm.ball().pos);
-  const double angle = std::clamp(geom::angle_diff_deg(goal_dir, me.body), -90.0, 90.0);
-  return rcss::cmd::tackle(angle, false);
+  // Aimed like a kick: the direction whose ball the race gives the best outcome.
+  physics::BallState ball;
+  ball.pos = b;
+  ball.vel = wm.ball().vel;
+  const double max_rand = physics::tackle_max_rand(sp, g.self_type(), me, ball);
+  const TackleAim aim = aim_tackle(race_field(wm, run_profiles_), 0, me, ball, max_rand);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "tackle time %d angle %.0f fail %.2f speed %.2f chance %.2f value %.1f", g.time(),
+                aim.angle, fail, aim.vel.norm(), aim.outcome.chance, aim.outcome.value);
+  events_.push_back(buf);
+  return rcss::cmd::tackle(aim.angle, false);
 }
 
 std::optional<rcss::Command> TeamDecision::intercept(const world::WorldModel& wm, int predicted) {

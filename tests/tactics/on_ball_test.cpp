@@ -9,6 +9,7 @@
 #include "tactics/chain_search.h"
 #include "tactics/field_value.h"
 #include "tactics/on_ball_actions.h"
+#include "support/race_scene.h"
 
 namespace parallax::tactics {
 namespace {
@@ -20,51 +21,6 @@ ChainOptions unhurried() {
   o.time_budget_ms = 1e6;
   return o;
 }
-
-const rcss::ServerParams kSp;
-const rcss::PlayerType kType = rcss::default_player_type(kSp);
-const RunProfile kRun(kSp, kType);
-
-RacePlayer player(bool mate, const Vec2& pos, int unum, std::optional<double> body = std::nullopt) {
-  RacePlayer p;
-  p.pos = pos;
-  p.body = body;
-  p.run = &kRun;
-  p.decay = kType.player_decay;
-  p.inertia = kType.inertia_moment;
-  p.control = kType.kickable_area(kSp);
-  p.teammate = mate;
-  p.unum = unum;
-  return p;
-}
-
-// Self (index 0) at `me` with the ball 0.5 m in front, facing `body`.
-struct Scene {
-  RaceField field;
-  HolderState root;
-  Scene(const Vec2& me, double body = 0.0) {
-    field.sp = &kSp;
-    RacePlayer s = player(true, me, 10, body);
-    s.self = true;
-    field.players.push_back(s);
-    root.holder = 0;
-    root.ball = me + geom::polar(0.5, body);
-    root.body = body;
-    root.kick_accel = 2.2;
-  }
-  int mate(const Vec2& pos, int unum) {
-    field.players.push_back(player(true, pos, unum));
-    return static_cast<int>(field.players.size()) - 1;
-  }
-  int opp(const Vec2& pos, int unum, double uncertainty = 0.0, bool goalie = false) {
-    RacePlayer p = player(false, pos, unum);
-    p.uncertainty = uncertainty;
-    p.goalie = goalie;
-    if (goalie) p.control = 1.3;
-    field.players.push_back(p);
-    return static_cast<int>(field.players.size()) - 1;
-  }
-};
 
 TEST(RunProfile, MatchesFullDashesStepByStep) {
   double v = 0.0, p = 0.0;

@@ -1,0 +1,39 @@
+// Aiming a tackle by the ball race; see tackle.h.
+#include "tactics/tackle.h"
+
+#include <cmath>
+
+#include "physics/ball_model.h"
+
+namespace parallax::tactics {
+
+TackleAim aim_tackle(const RaceField& field_in, int tackler, const physics::PlayerState& me,
+                     const physics::BallState& ball, double max_rand, double step_deg) {
+  const auto& sp = *field_in.sp;
+  RaceField field = field_in;
+  field.kick_noise = 0.5 * max_rand;  // its typical size, as for a kick
+  HolderState state;
+  state.holder = tackler;
+  state.ball = ball.pos;
+  state.ball_vel = ball.vel;
+  state.body = me.body;
+  TackleAim best;
+  bool any = false;
+  const int n = static_cast<int>(std::lround(360.0 / step_deg));
+  for (int i = 0; i < n; ++i) {
+    const double angle = -180.0 + step_deg * i;
+    const Vec2 accel = physics::tackle_accel(sp, me, ball, angle);
+    Vec2 vel = ball.vel + accel;
+    if (vel.norm() > sp.ball_speed_max) vel *= sp.ball_speed_max / vel.norm();
+    const OnBallAction a = evaluate_touch(field, state, OnBallKind::kSpace, vel, -1);
+    if (!any || a.value > best.outcome.value) {
+      best.angle = angle;
+      best.vel = vel;
+      best.outcome = a;
+      any = true;
+    }
+  }
+  return best;
+}
+
+}  // namespace parallax::tactics

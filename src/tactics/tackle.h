@@ -1,0 +1,26 @@
+// Where a won tackle sends the ball. A tackle is a kick we cannot take back: the tackler is frozen
+// for tackle_cycles, and the ball leaves with the server's tackle acceleration (strongest straight
+// ahead, none straight back, weaker when the ball is off his body's axis) added to its velocity.
+// So it is aimed like a kick: every direction's ball is raced with the ball race (the tackler
+// left out, the tackle's own noise on the path) and scored with the field evaluation, an own goal
+// as a goal against.
+#pragma once
+
+#include "physics/state.h"
+#include "rcss/params.h"
+#include "tactics/on_ball_actions.h"
+
+namespace parallax::tactics {
+
+struct TackleAim {
+  double angle = 0.0;        // the command's argument: degrees relative to the body
+  Vec2 vel = Vec2::Zero();   // the ball's velocity after it (noise-free, capped at the top speed)
+  OnBallAction outcome;      // the race's verdict, scored like a kick
+};
+
+// The best direction every `step_deg` degrees round the body. `tackler` indexes the field's
+// players; `max_rand` is the tackle noise's radius (physics::tackle_max_rand).
+TackleAim aim_tackle(const RaceField& field, int tackler, const physics::PlayerState& me,
+                     const physics::BallState& ball, double max_rand, double step_deg = 10.0);
+
+}  // namespace parallax::tactics

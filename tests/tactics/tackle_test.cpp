@@ -1,0 +1,100 @@
+// Aiming a tackle by the ball race in constructed scenes: a tackle goes to a free teammate rather
+// than straight on into the opponents, never into our own goal, and a touch into our goal is
+// scored as a goal against.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "physics/ball_model.h"
+#include "support/race_scene.h"
+#include "tactics/field_value.h"
+#include "tactics/tackle.h"
+
+namespace parallax::tactics {
+namespace {
+
+physics::PlayerState state_of(const RacePlayer& p) {
+  physics::PlayerState s;
+  s.pos = p.pos;
+  s.body = p.body.value_or(0.0);
+  return s;
+}
+
+physics::BallState ball_at(const Vec2& pos) {
+  physics::BallState b;
+  b.pos = pos;
+  return b;
+}
+
+// Where a ball from `pos` at `vel` crosses x = -52.5 (nullopt: it stops first).
+std::optional<double> crossing_our_goal_line(Vec2 pos, Vec2 vel) {
+  for (int t = 0; t < 200 && vel.norm() > 0.01; ++t) {
+    const Vec2 next = pos + vel;
+    if (next.x() < -52.5) return pos.y() + (next.y() - pos.y()) * (-52.5 - pos.x()) / (next.x() - pos.x());
+    pos = next;
+    vel *= kSp.ball_decay;
+  }
+  return std::nullopt;
+}
+
+TEST(Tackle, GoesToTheFreeTeammateNotStraightIntoThem) {
+  // We face their goal with the ball 0.8 m in front; the holder, just beyond it, dribbles
+  // towards us, and more opponents are ahead and on our right. A teammate is free ahead on our
+  // left.
+  Scene s(Vec2(-30, 0), 0.0);
+  const Vec2 ball(-29.2, 0);
+  s.opp(Vec2(-28.6, 0), 9);
+  s.field.players.back().body = 180.0;
+  s.opp(Vec2(-22, -2.5), 10);
+  s.opp(Vec2(-24, -9), 11);
+  s.opp(Vec2(-15, -3), 7);
+  const int mate = s.mate(Vec2(-17, 9), 6);
+  const auto me = state_of(s.field.players[0]);
+  const TackleAim aim = aim_tackle(s.field, 0, me, ball_at(ball), 0.2);
+  EXPECT_EQ(aim.outcome.next_holder, mate);
+  EXPECT_GT(aim.outcome.chance, 0.5);
+  EXPECT_GT(aim.vel.y(), 0.5);
+  // Straight ahead, the strongest tackle, would have given it to them.
+  HolderState h;
+  h.holder = 0;
+  h.ball = ball;
+  const Vec2 ahead = physics::tackle_accel(kSp, me, ball_at(ball), 0.0);
+  const OnBallAction straight = evaluate_touch(s.field, h, OnBallKind::kSpace, ahead, -1);
+  EXPECT_LT(straight.chance, 0.3);
+  EXPECT_GT(aim.outcome.value, straight.value + 10.0);
+}
+
+TEST(Tackle, NeverIntoOurOwnGoal) {
+  // Running back towards our goal, body to it, the ball in front of us near the goal mouth: the
+  // strongest tackle (straight ahead) would score for them.
+  for (double y : {-3.0, 0.0, 2.5}) {
+    Scene s(Vec2(-49.0, y), 180.0);
+    const Vec2 ball(-49.8, y);
+    s.opp(Vec2(-50.2, y + 0.4), 9);
+    s.opp(Vec2(-46, y - 4), 10);
+    s.opp(Vec2(-44, y + 6), 11);
+    const auto me = state_of(s.field.players[0]);
+    const TackleAim aim = aim_tackle(s.field, 0, me, ball_at(ball), 0.2);
+    const auto cross = crossing_our_goal_line(ball, aim.vel);
+    if (cross) {
+      EXPECT_GT(std::fabs(*cross), kSp.goal_width * 0.5) << y;
+    }
+    EXPECT_GT(aim.outcome.value, -FieldValue::kGoal) << y;
+  }
+}
+
+TEST(Tackle, ATouchIntoOurGoalIsAGoalAgainst) {
+  Scene s(Vec2(-48, 0), 180.0);
+  s.opp(Vec2(-40, 10), 9);
+  HolderState h;
+  h.holder = 0;
+  h.ball = Vec2(-48.8, 0);
+  const OnBallAction into = evaluate_touch(s.field, h, OnBallKind::kSpace, Vec2(-2.0, 0.0), -1);
+  EXPECT_EQ(into.value, -FieldValue::kGoal);
+  // Wide of the post: their corner kick, bad but not a goal.
+  const OnBallAction wide = evaluate_touch(s.field, h, OnBallKind::kSpace, Vec2(-1.0, 2.5), -1);
+  EXPECT_GT(wide.value, -FieldValue::kGoal + 50.0);
+}
+
+}  // namespace
+}  // namespace parallax::tactics
