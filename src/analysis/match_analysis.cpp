@@ -504,6 +504,16 @@ class Analyser {
   }
 
   void finish() {
+    // A won tackle is kept when the next touch by anyone else is his side's.
+    const auto& ts = out_.touches;
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      if (ts[i].kind != TouchKind::kTackle) continue;
+      for (std::size_t j = i + 1; j < ts.size(); ++j) {
+        if (ts[j].side == ts[i].side && ts[j].unum == ts[i].unum) continue;
+        if (ts[j].side == ts[i].side) ++out_.team(ts[i].side).tackles_kept;
+        break;
+      }
+    }
     const double po = std::max(1, out_.play_on_cycles);
     for (char side : {'l', 'r'}) {
       TeamStats& team = out_.team(side);

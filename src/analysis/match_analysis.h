@@ -126,6 +126,7 @@ struct TeamStats {
   int shots = 0, shots_on_target = 0, shots_saved = 0, shots_blocked = 0, shots_missed = 0,
       shots_scored = 0;
   int tackles = 0, tackles_won = 0, tackles_lost = 0, fouls = 0;
+  int tackles_kept = 0;  // won tackles whose next touch was the side's own (not the tackler's again)
   int offsides = 0, free_kick_faults = 0, back_passes = 0, catch_faults = 0, yellow_cards = 0,
       red_cards = 0;
   int set_play_timeouts = 0;  // the side's restarts not taken in time (followed by drop_ball)

@@ -82,6 +82,7 @@ json team_json(const TeamStats& t) {
   j["tackles"] = t.tackles;
   j["tackles_won"] = t.tackles_won;
   j["tackles_lost"] = t.tackles_lost;
+  j["tackles_kept"] = t.tackles_kept;
   j["fouls"] = t.fouls;
   j["offsides"] = t.offsides;
   j["free_kick_faults"] = t.free_kick_faults;
@@ -212,7 +213,7 @@ void print_report(std::ostream& out, const std::vector<MatchAnalysis>& matches, 
   out << "\nmeans over " << matches.size() << " match(es), 95 % interval (Student t):\n";
   const char* fields[] = {"goals", "goals_against", "possession", "pass_completion", "passes_attempted",
                           "shots", "shots_on_target", "shots_against", "penalty_area_entries",
-                          "dribbles", "tackles_won", "offsides", "territory_attacking", "unpressed",
+                          "dribbles", "tackles_won", "tackles_kept", "offsides", "territory_attacking", "unpressed",
                           "free_attackers"};
   for (auto it = rep["aggregate"].begin(); it != rep["aggregate"].end(); ++it) {
     if (!focus.empty() && it.key() != focus && it.key() != "opponents") continue;

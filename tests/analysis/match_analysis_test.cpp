@@ -364,6 +364,31 @@ TEST(MatchAnalysis, TacklesWonAndLost) {
   EXPECT_EQ(m.right.tackles_won, 1);
   EXPECT_EQ(m.right.tackles_lost, 1);
   EXPECT_EQ(m.right.players[7].tackles_won, 1);
+  EXPECT_EQ(m.right.tackles_kept, 0);  // nobody touched the ball after it
+}
+
+TEST(MatchAnalysis, ATackleIsKeptWhenTheNextTouchIsOurs) {
+  // Right's 8 wins the ball towards his teammate 6, who kicks it on: kept. Later right's 9 wins
+  // it again, but left's 4 touches it next: not kept.
+  LogBuilder b;
+  b.step(2);
+  b.put('r', 8, b.ball() + Vec2(0.8, 0.0));
+  b.tackle('r', 8, true, Vec2(-1.5, 0.0));
+  b.step(1);
+  b.put('r', 6, b.ball() + Vec2(-1.4, 0.0));
+  b.step(1);
+  b.kick('r', 6, Vec2(-2.0, 0.0));
+  b.step(1);
+  b.put('r', 9, b.ball() + Vec2(0.8, 0.0));
+  b.tackle('r', 9, true, Vec2(1.0, 0.0));
+  b.step(1);
+  b.put('l', 4, b.ball() + Vec2(1.0, 0.0));
+  b.step(1);
+  b.kick('l', 4, Vec2(1.0, 0.0));
+  b.step(2);
+  const MatchAnalysis m = b.analyse_it("tackles_kept");
+  EXPECT_EQ(m.right.tackles_won, 2);
+  EXPECT_EQ(m.right.tackles_kept, 1);
 }
 
 TEST(MatchReport, BadAndTruncatedLogsNameTheLine) {
