@@ -217,7 +217,13 @@ TEST(FieldValue, KeepingTheBallAheadIsWorthMoreThanLosingItAtHome) {
   EXPECT_GT(FieldValue::ours(Vec2(40, 0)), FieldValue::ours(Vec2(40, 25)));
   EXPECT_LT(FieldValue::theirs(Vec2(-40, 0)), FieldValue::theirs(Vec2(0, 0)));
   EXPECT_LT(FieldValue::theirs(Vec2(40, 0)), FieldValue::ours(Vec2(0, 0)));
-  EXPECT_NEAR(FieldValue::ours(Vec2(0, 5)), -FieldValue::theirs(Vec2(0, 5)), 1e-9);
+  // Beyond x = 15 having the ball is worth what losing it there costs them, mirrored.
+  EXPECT_NEAR(FieldValue::ours(Vec2(20, 5)), -FieldValue::theirs(Vec2(-20, 5)), 1e-9);
+  // Deep in our half keeping it is worth less than their winning it at the halfway line (the
+  // measured goals against after possessions that start there), and nothing on our goal line.
+  EXPECT_LT(FieldValue::ours(Vec2(-45, 0)), FieldValue::theirs(Vec2(0, 0)));
+  EXPECT_GT(FieldValue::ours(Vec2(-30, 0)), FieldValue::theirs(Vec2(-30, 0)) + 40.0);
+  EXPECT_NEAR(FieldValue::ours(Vec2(-52.5, 0)), FieldValue::value(Vec2(-52.5, 0)), 1e-9);
 }
 
 }  // namespace
