@@ -16,9 +16,13 @@
 namespace parallax::coach {
 
 // A field player is substituted when his estimated capacity left is below this many stamina
-// per cycle left in the match (he could no longer recover what a steady run costs). The
-// estimated recovery is not used: on recorded matches it was the least reliable figure.
-constexpr double kCapacityPerCycleLeft = 15.0;
+// per cycle left in the match: about a full recovery (stamina_inc_max) every cycle, which is
+// what our players spend. With 15, 10 matches against HELIOS base (k1) saw 3 substitutions in
+// all; in one of them our field players used 48 a cycle in the second half, all ten ran out of
+// capacity between cycles 5446 and 5840 and crawled from there, while HELIOS substituted three
+// at 5600-5700 (it makes 2-3 a match, from cycle 5500).
+// The estimated recovery is not used: on recorded matches it was the least reliable figure.
+constexpr double kCapacityPerCycleLeft = 45.0;
 // A substitute must be at least this fast (real_speed_max, m a cycle): the types left after the
 // kick-off are the slow ones (the slowest near 0.75).
 constexpr double kMinSubstituteSpeed = 0.85;
