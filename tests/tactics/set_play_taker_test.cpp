@@ -2,6 +2,10 @@
 // touch the ball before another player does (rcssserver's free-kick fault: FreeKickRef).
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "physics/ball_model.h"
+#include "rcss/sexp.h"
 #include "support/server_messages.h"
 #include "tactics/team_decision.h"
 #include "world/world_model.h"
@@ -146,6 +150,62 @@ TEST(GoalieDecision, NoCatchOfAHeardTeammatePass) {
   EXPECT_FALSE(has(decision.decide(wm), rcss::CommandKind::kCatch));
 }
 
+// Kicks of his goal kick from a ball at `offset` from him (he faces +x) until it leaves him;
+// the ball's speed then.
+double goal_kick(const geom::Vec2& offset, int* kicks, std::mt19937* rng) {
+  const rcss::ServerParams sp;
+  const rcss::PlayerType type = rcss::default_player_type(sp);
+  physics::PlayerState me;
+  me.pos = geom::Vec2(-46.6, -9.0);
+  me.body = 0.0;
+  physics::BallState ball;
+  ball.pos = me.pos + offset;
+  world::WorldModel wm("Parallax");
+  wm.game().set_goalie(true);
+  wm.on_message(parse("(init l 1 before_kick_off)"));
+  wm.on_message(parse("(hear 1 referee goal_kick_l)"));
+  TeamDecision decision(FormationSet::builtin());
+  *kicks = 0;
+  for (int t = 1; t <= 40; ++t) {
+    wm.on_message(parse(sb(t)));
+    wm.on_message(parse(make_see(t, me.pos, me.body, ball.pos)));
+    const auto cmds = decision.decide(wm);
+    wm.on_commands_sent(cmds);
+    if (cmds.empty()) return 0.0;
+    geom::Vec2 accel = geom::Vec2::Zero();
+    const auto e = rcss::read_sexp(cmds.front().text);
+    if (!e.value) return 0.0;
+    auto arg = [&](std::size_t i) { return e.value->items.size() > i ? e.value->items[i].number().value_or(0.0) : 0.0; };
+    if (e.value->head() == "kick") {
+      ++*kicks;
+      accel = physics::kick_accel(sp, type, me, ball, arg(1), arg(2));
+      // The server's kick noise: a uniform direction, up to its radius.
+      const double r = std::uniform_real_distribution<double>(0.0, physics::kick_max_rand(sp, type, me, ball, arg(1)))(*rng);
+      accel += geom::polar(r, std::uniform_real_distribution<double>(-180.0, 180.0)(*rng));
+    }
+    if (e.value->head() == "dash") return 0.0;  // he must stay at the ball
+    if (e.value->head() == "turn") me.body = geom::normalize_deg(me.body + arg(1));
+    ball = physics::step_ball(sp, ball, accel);
+    // The kick that sends it: the ball is out of his reach after it.
+    if (geom::dist(ball.pos, me.pos) > type.kickable_area(sp)) return ball.vel.norm() / sp.ball_decay;
+  }
+  return 0.0;
+}
+
+// His goal kick from a ball round him takes several kicks: they are the ones he planned, not a
+// new plan each cycle (which moved the ball round him 4 to 9 times in matches), and the ball
+// leaves fast.
+TEST(GoalieDecision, FinishesAGoalKickOfSeveralKicksAsPlanned) {
+  std::mt19937 rng(7);
+  for (double dir = -180.0; dir < 180.0; dir += 30.0) {
+    for (double d : {0.5, 0.8, 1.0}) {
+      int kicks = 0;
+      const double speed = goal_kick(geom::polar(d, dir), &kicks, &rng);
+      EXPECT_LE(kicks, 3) << dir << " " << d;
+      EXPECT_GT(speed, 2.0) << dir << " " << d;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace parallax::tactics
-
