@@ -51,9 +51,6 @@ constexpr int kAnnouncedLead = 2;
 constexpr int kPasserStandDown = 15;
 // The kick skill plans at most three kicks to give the ball its velocity.
 constexpr int kMaxKicks = 3;
-// With the ball theirs, whoever of us gets to it within this many cycles goes for it besides the
-// fastest (HELIOS base's chase rule: self within 3 steps).
-constexpr int kCloseChaseCycles = 3;
 // Positioning far from the spot dashes at this many times a cycle's recovery (76 for the
 // default type); a spot within this share of the distance to the ball counts as reached.
 constexpr double kPositionPowerPerInc = 1.7;
@@ -328,10 +325,6 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
   // The fastest of us goes for the ball, unless they have it clearly first: then the press
   // below decides who confronts the holder.
   if (fastest && (!s.they_win_ball || my_cycles <= s.their_cycles + 2)) return intercept(wm, my_cycles);
-  // A dribbler close to us is met by everyone who can get to the ball at once, not followed by
-  // the one presser: in a match looked at (k1), a HELIOS forward ran 15 m through our third
-  // to shoot with only the presser behind him and two defenders 5-10 m away.
-  if (s.they_win_ball && my_cycles >= 0 && my_cycles <= kCloseChaseCycles) return intercept(wm, my_cycles);
   const Vec2 ball = wm.ball().pos;
   Vec2 target = shape().position(g.unum(), ball);
   if (s.they_win_ball) {
