@@ -3,16 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
-#include "physics/ball_model.h"
 #include "skills/context.h"
 #include "skills/intercept.h"
 #include "skills/kick.h"
 #include "skills/movement.h"
 #include "tactics/actions.h"
 #include "tactics/skill_bridge.h"
-#include "tactics/tackle.h"
 
 namespace parallax::tactics {
 
@@ -210,8 +207,7 @@ physics::InterceptResult catch_intercept(const rcss::ServerParams& sp, const rcs
 }
 
 std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
-                                            GoalieMemory& mem, std::vector<std::string>& events,
-                                            RunProfiles& profiles) {
+                                            GoalieMemory& mem, std::vector<std::string>& events) {
   const auto& g = wm.game();
   const auto& sp = g.server();
   const auto& type = g.self_type();
@@ -235,25 +231,9 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
     }
   }
   if (wm.ball_kickable()) {
-    // Not catchable (outside the area, a back pass, the ban): clear it in one kick (planned
-    // afresh every cycle, a three-kick clearance kept preparing: its first kicks moved the ball
-    // round him towards the goal line, once into our goal), aimed by the race: fixed at the
-    // wing, from a badly placed ball it left at 1.2-1.6 m a cycle wherever the opponents were.
-    HolderState st;
-    st.holder = 0;
-    st.ball = ball;
-    st.ball_vel = wm.ball().vel;
-    st.body = self.body;
-    st.kick_accel = physics::max_kick_accel(sp, type, self_state(wm), ball);
-    OnBallAction outcome;
-    const Vec2 vel = best_one_kick(race_field(wm, profiles), st, &outcome);
-    if (vel.norm() > 0.0) {
-      char buf[120];
-      std::snprintf(buf, sizeof buf, "clear time %d speed %.2f dir %.0f chance %.2f value %.1f", g.time(), vel.norm(),
-                    geom::dir_deg(vel), outcome.chance, outcome.value);
-      events.push_back(buf);
-      return kick_to(wm, ball + vel * (10.0 / vel.norm()), vel.norm(), 1);
-    }
+    // Not catchable (outside the area, a back pass, the ban): clear it high and wide, in one
+    // kick. Planned afresh every cycle, a three-kick clearance kept preparing: its first kicks
+    // moved the ball round him towards the goal line, once into our goal.
     const Vec2 wing(std::min(ball.x() + 35.0, 0.0), ball.y() >= 0 ? 32.0 : -32.0);
     return kick_to(wm, wing, 3.0, 1);
   }

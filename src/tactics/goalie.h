@@ -11,7 +11,6 @@
 
 #include "rcss/commands.h"
 #include "tactics/goalie_geometry.h"
-#include "tactics/on_ball.h"
 #include "tactics/situation.h"
 #include "world/world_model.h"
 
@@ -52,8 +51,7 @@ physics::InterceptResult catch_intercept(const rcss::ServerParams& sp, const rcs
 
 // The goalie's command in play_on.
 std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
-                                            GoalieMemory& mem, std::vector<std::string>& events,
-                                            RunProfiles& profiles);
+                                            GoalieMemory& mem, std::vector<std::string>& events);
 
 // Only guarding (also while he may not touch the ball): with the ball within 30 m of our goal, to
 // the spot with the best worst-case margin over the goal mouth (minimax_guard), facing across

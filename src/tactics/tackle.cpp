@@ -3,36 +3,9 @@
 
 #include <cmath>
 
-#include "geom/angle.h"
 #include "physics/ball_model.h"
 
 namespace parallax::tactics {
-
-TouchChoice best_touch(const RaceField& field, const HolderState& state, const std::vector<Vec2>& vels) {
-  TouchChoice best;
-  for (std::size_t i = 0; i < vels.size(); ++i) {
-    const OnBallAction a = evaluate_touch(field, state, OnBallKind::kSpace, vels[i], -1);
-    if (best.index < 0 || a.value > best.outcome.value) {
-      best.index = static_cast<int>(i);
-      best.outcome = a;
-    }
-  }
-  return best;
-}
-
-Vec2 best_one_kick(const RaceField& field, const HolderState& state, OnBallAction* outcome, double step_deg) {
-  std::vector<Vec2> vels;
-  const int n = static_cast<int>(std::lround(360.0 / step_deg));
-  for (int i = 0; i < n; ++i) {
-    const double dir = -180.0 + step_deg * i;
-    const double speed = one_kick_speed(*field.sp, state.ball_vel, state.kick_accel, dir);
-    if (speed > 0.3) vels.push_back(geom::polar(speed, dir));
-  }
-  const TouchChoice c = best_touch(field, state, vels);
-  if (c.index < 0) return Vec2::Zero();
-  if (outcome) *outcome = c.outcome;
-  return vels[static_cast<std::size_t>(c.index)];
-}
 
 TackleAim aim_tackle(const RaceField& field_in, int tackler, const physics::PlayerState& me,
                      const physics::BallState& ball, double max_rand, double step_deg) {
@@ -44,23 +17,23 @@ TackleAim aim_tackle(const RaceField& field_in, int tackler, const physics::Play
   state.ball = ball.pos;
   state.ball_vel = ball.vel;
   state.body = me.body;
-  std::vector<Vec2> vels;
-  std::vector<double> angles;
+  TackleAim best;
+  bool any = false;
   const int n = static_cast<int>(std::lround(360.0 / step_deg));
   for (int i = 0; i < n; ++i) {
     const double angle = -180.0 + step_deg * i;
-    Vec2 vel = ball.vel + physics::tackle_accel(sp, me, ball, angle);
+    const Vec2 accel = physics::tackle_accel(sp, me, ball, angle);
+    Vec2 vel = ball.vel + accel;
     if (vel.norm() > sp.ball_speed_max) vel *= sp.ball_speed_max / vel.norm();
-    vels.push_back(vel);
-    angles.push_back(angle);
+    const OnBallAction a = evaluate_touch(field, state, OnBallKind::kSpace, vel, -1);
+    if (!any || a.value > best.outcome.value) {
+      best.angle = angle;
+      best.vel = vel;
+      best.outcome = a;
+      any = true;
+    }
   }
-  const TouchChoice c = best_touch(field, state, vels);
-  TackleAim aim;
-  if (c.index < 0) return aim;
-  aim.angle = angles[static_cast<std::size_t>(c.index)];
-  aim.vel = vels[static_cast<std::size_t>(c.index)];
-  aim.outcome = c.outcome;
-  return aim;
+  return best;
 }
 
 }  // namespace parallax::tactics

@@ -277,7 +277,7 @@ std::optional<rcss::Command> TeamDecision::goalie_play(const world::WorldModel& 
   const auto& g = wm.game();
   if (g.our_set_play() && in_our_penalty_area(wm.ball().pos, 0.0))  // goal kick or caught ball
     return goalie_with_ball(wm, goalie_mem_, mode_start_cycle_);
-  return goalie_play_on(wm, situation_, goalie_mem_, events_, run_profiles_);
+  return goalie_play_on(wm, situation_, goalie_mem_, events_);
 }
 
 std::optional<rcss::Command> TeamDecision::move_to(const world::WorldModel& wm, const Vec2& target, bool urgent) {

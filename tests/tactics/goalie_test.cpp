@@ -16,11 +16,10 @@ using test::make_see;
 using test::parse;
 using test::sb;
 
-TEST(GoalieClear, ABallHeMayNotCatchIsClearedInOneKickAwayFromGoal) {
+TEST(GoalieClear, ABallHeMayNotCatchIsClearedInOneKickAtTheWing) {
   // The goalie with the ball just behind him at his goal, a teammate's back pass: no catch.
-  // He clears it in one full kick away from our goal (aimed by the race: with nobody about,
-  // straight up the pitch); the plan of up to three kicks started with a preparing kick that
-  // moved the ball round him towards the goal line (a match: into our goal).
+  // He clears it in one kick at the wing; the plan of up to three kicks started with a preparing
+  // kick that moved the ball round him towards the goal line (a match: into our goal).
   const geom::Vec2 me(-50.0, 0.0), ball(-50.55, 0.2);
   world::WorldModel wm("Parallax");
   wm.on_message(parse("(init l 1 before_kick_off)"));
@@ -35,15 +34,14 @@ TEST(GoalieClear, ABallHeMayNotCatchIsClearedInOneKickAwayFromGoal) {
   GoalieMemory mem;
   mem.last_kicker = Kicker::kTeammate;
   std::vector<std::string> events;
-  RunProfiles profiles;
-  const auto c = goalie_play_on(wm, Situation{}, mem, events, profiles);
+  const auto c = goalie_play_on(wm, Situation{}, mem, events);
   ASSERT_TRUE(c);
   double power = 0, dir = 0;
   ASSERT_EQ(std::sscanf(c->text.c_str(), "(kick %lf %lf)", &power, &dir), 2) << c->text;
-  EXPECT_LT(std::fabs(dir), 60.0);  // relative to his body, which faces +x
+  // The wing (-15.5, 32) lies about 42 degrees left of his body (facing +x).
+  const double wing = geom::dir_deg(geom::Vec2(-15.5, 32.0) - wm.ball().pos);
+  EXPECT_NEAR(dir, wing, 10.0);
   EXPECT_NEAR(power, 100.0, 1e-6);
-  ASSERT_FALSE(events.empty());
-  EXPECT_EQ(events.back().rfind("clear time", 0), 0u) << events.back();
 }
 
 TEST(GoalieCatchRace, APassAcrossTheGoalMouthInFrontOfHimIsHisByHand) {

@@ -96,27 +96,5 @@ TEST(Tackle, ATouchIntoOurGoalIsAGoalAgainst) {
   EXPECT_GT(wide.value, -FieldValue::kGoal + 50.0);
 }
 
-TEST(OneKickClearance, AvoidsTheOpponentsOnTheWingAndFindsTheFreeMan) {
-  // The goalie outside his area with a badly placed ball (1.6 m a cycle at most in one kick):
-  // HELIOS's players stand on the way to the wing, a teammate is free across the pitch.
-  Scene s(Vec2(-36, 8), 0.0);
-  s.root.kick_accel = 1.6;
-  s.opp(Vec2(-30, 15), 9);
-  s.opp(Vec2(-27, 20), 10);
-  s.opp(Vec2(-31, 8), 11);
-  const int mate = s.mate(Vec2(-30, -6), 4);
-  OnBallAction out;
-  const Vec2 vel = best_one_kick(s.field, s.root, &out);
-  ASSERT_GT(vel.norm(), 1.0);
-  EXPECT_EQ(out.next_holder, mate);
-  EXPECT_GT(out.chance, 0.5);
-  EXPECT_LT(vel.y(), 0.0);
-  // The old fixed aim, at the wing (x + 35, 32), gives it to them.
-  const Vec2 wing = Vec2(-1, 32) - s.root.ball;
-  const OnBallAction fixed = evaluate_touch(s.field, s.root, OnBallKind::kSpace,
-                                            wing * (one_kick_speed(kSp, Vec2::Zero(), 1.6, geom::dir_deg(wing)) / wing.norm()), -1);
-  EXPECT_GT(out.value, fixed.value + 10.0);
-}
-
 }  // namespace
 }  // namespace parallax::tactics
