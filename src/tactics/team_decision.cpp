@@ -120,7 +120,7 @@ bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel) 
 std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) {
   const auto& g = wm.game();
   const auto& sp = g.server();
-  if (wm.ball().age > 1) return std::nullopt;
+  if (wm.ball().age > 1 || wm.tackle_frozen()) return std::nullopt;  // frozen: it would be ignored
   // Only when an opponent contests the ball: otherwise kicking (after an intercept) keeps it.
   double opp_dist = 1e9;
   for (const auto& o : wm.opponents())

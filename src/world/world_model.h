@@ -70,6 +70,9 @@ class WorldModel {
 
   // The view width the last sense_body reported.
   rcss::ViewWidth view_width() const { return view_width_; }
+  // True while our last tackle freezes our body commands (the last sense_body's tackle expires):
+  // the server ignores them until it runs out.
+  bool tackle_frozen() const { return last_sb_ && last_sb_->tackle.expires > 0; }
 
   // True when the ball is within our kickable area.
   bool ball_kickable() const;

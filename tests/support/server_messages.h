@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "geom/angle.h"
 #include "geom/vec2.h"
@@ -113,6 +114,26 @@ inline std::string make_gaussian_see(int t, const geom::Vec2& me, double head, c
   }
   s += buf;
   return s + goal_line_r(me, head) + ")";
+}
+
+// `see` with players added as the server prints near ones: ((p "team" unum) dist dir).
+struct SeenPlayer {
+  std::string team;
+  int unum = 0;
+  geom::Vec2 pos;
+};
+inline std::string add_players(std::string see, const geom::Vec2& me, double head, const std::vector<SeenPlayer>& players) {
+  std::string add;
+  for (const auto& p : players) {
+    const geom::Vec2 r = p.pos - me;
+    const double d = world::printed_distance(r.norm(), r.norm(), 0.1);
+    const double dir = std::rint(geom::normalize_deg(geom::dir_deg(r) - head));
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " ((p \"%s\" %d) %.1f %.0f)", p.team.c_str(), p.unum, d, dir);
+    add += buf;
+  }
+  see.insert(see.size() - 1, add);
+  return see;
 }
 
 inline constexpr const char* kSb =

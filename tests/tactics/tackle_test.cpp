@@ -6,9 +6,12 @@
 #include <cmath>
 
 #include "physics/ball_model.h"
+#include "support/server_messages.h"
 #include "support/race_scene.h"
 #include "tactics/field_value.h"
 #include "tactics/tackle.h"
+#include "tactics/team_decision.h"
+#include "world/world_model.h"
 
 namespace parallax::tactics {
 namespace {
@@ -94,6 +97,29 @@ TEST(Tackle, ATouchIntoOurGoalIsAGoalAgainst) {
   // Wide of the post: their corner kick, bad but not a goal.
   const OnBallAction wide = evaluate_touch(s.field, h, OnBallKind::kSpace, Vec2(-1.0, 2.5), -1);
   EXPECT_GT(wide.value, -FieldValue::kGoal + 50.0);
+}
+
+// The decision tackles a holder at the ball in front of us, but not while our last tackle still
+// freezes us (the server would ignore it).
+TEST(Tackle, NotWhileTheLastOneStillFreezesUs) {
+  const Vec2 me(-30, 0), ball(-28.7, 0);  // 1.3 m in front: not kickable, tackled at 0.08
+  auto tackles = [&](int expires) {
+    world::WorldModel wm("Parallax");
+    wm.on_message(test::parse("(init l 4 before_kick_off)"));
+    wm.on_message(test::parse("(hear 0 referee play_on)"));
+    TeamDecision decision(FormationSet::builtin());
+    std::string body = test::sb(1);
+    const std::string from = "(tackle (expires 0)";
+    body.replace(body.find(from), from.size(), "(tackle (expires " + std::to_string(expires) + ")");
+    wm.on_message(test::parse(body));
+    wm.on_message(test::parse(test::add_players(test::make_see(1, me, 0.0, ball), me, 0.0,
+                                                {{"HELIOS", 9, ball + Vec2(0.6, 0.0)}})));
+    for (const auto& c : decision.decide(wm))
+      if (c.kind == rcss::CommandKind::kTackle) return true;
+    return false;
+  };
+  EXPECT_TRUE(tackles(0));
+  EXPECT_FALSE(tackles(6));
 }
 
 }  // namespace
