@@ -27,6 +27,14 @@ rcss::Command kick_to(const world::WorldModel& wm, const Vec2& target, double sp
   return rcss::cmd::kick(100, geom::angle_diff_deg(geom::dir_deg(vel), wm.self().body));
 }
 
+std::optional<rcss::Command> KickSequence::next(const world::WorldModel& wm, long now) {
+  if (last_cycle != now - 1 || kicks_done >= planned) return std::nullopt;
+  last_cycle = now;
+  const int left = planned - kicks_done;
+  ++kicks_done;
+  return kick_to(wm, target, speed, left);
+}
+
 double pass_speed(const world::WorldModel& wm, double dist, double arrive, double max) {
   // Travelling d m with decay q from speed v leaves v - d (1 - q): v = arrive + d (1 - q).
   const double decay = wm.game().server().ball_decay;

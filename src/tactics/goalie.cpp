@@ -165,13 +165,10 @@ std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, Goali
     return face(wm, Vec2(0, 0));
   }
   if (waited < kHoldCycles) return face(wm, Vec2(0, 0));
-  // A kick of several kicks under way is finished as planned, within the kicks it has left:
-  // planned afresh every cycle with up to three kicks, his goal kicks kept moving the ball round
-  // him (4 to 9 kicks, some back towards our goal) and left at 1.1 m a cycle (k0, 10 matches).
-  if (mem.kick_cycle == now - 1 && mem.kicks_left > 0) {
-    mem.kick_cycle = now;
-    return kick_to(wm, mem.kick_target, mem.kick_speed, mem.kicks_left--);
-  }
+  // A kick of several kicks under way is finished as planned (KickSequence): planned afresh
+  // every cycle, his goal kicks had moved the ball round him 4 to 9 times and left at 1.1 m a
+  // cycle (k0, 10 matches).
+  if (auto c = mem.restart_kick.next(wm, now)) return c;
   Vec2 target(-10.0, ball.y() >= 0 ? 30.0 : -30.0);  // long, at the wing
   double speed = 3.0;
   if (auto t = free_teammate(wm, ball)) {
@@ -180,10 +177,7 @@ std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, Goali
   }
   const auto plan = skills::plan_kick(make_skill_context(wm), geom::polar(speed, geom::dir_deg(target - ball)));
   const int kicks = std::clamp(static_cast<int>(plan.kicks.size()), 1, 3);
-  mem.kick_target = target;
-  mem.kick_speed = speed;
-  mem.kicks_left = kicks - 1;
-  mem.kick_cycle = now;
+  mem.restart_kick = KickSequence{target, speed, now, 1, kicks};
   return kick_to(wm, target, speed, kicks);
 }
 

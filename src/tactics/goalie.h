@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rcss/commands.h"
+#include "tactics/actions.h"
 #include "tactics/goalie_geometry.h"
 #include "tactics/situation.h"
 #include "world/world_model.h"
@@ -27,12 +28,7 @@ struct GoalieMemory {
   double guard_body = 90.0;  // the way he faces across the goal while guarding (+-90)
   long guard_turned = -1000;  // cycles_sensed when he last chose to face the other way
   long last_chase = -1000;   // cycles_sensed of the last cycle he went for the ball
-  // His restart kick under way (several kicks): where to, how fast, the kicks it has left and
-  // the cycle of its last kick, so that its later kicks finish it.
-  Vec2 kick_target = Vec2::Zero();
-  double kick_speed = 0.0;
-  int kicks_left = 0;
-  long kick_cycle = -1000;
+  KickSequence restart_kick;  // his restart kick of several kicks under way
 };
 
 // Who of the others last had the ball within kicking distance, from this cycle's picture (kNone

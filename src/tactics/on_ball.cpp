@@ -111,7 +111,7 @@ std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Si
     c.command = h ? *h : face(wm, Vec2(52.5, 0.0));
   } else {
     // The kick skill's plan, once: its first kick now, and how many it takes (a sequence of
-    // several is finished as chosen, see TeamDecision::KickIntent).
+    // several is finished as chosen, see KickSequence in actions.h).
     const Vec2 vel = geom::polar(a.speed, geom::dir_deg(a.target - root.ball));
     const skills::KickPlan plan = skills::plan_kick(make_skill_context(wm), vel);
     const auto first = plan.first();

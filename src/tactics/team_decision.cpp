@@ -190,18 +190,15 @@ std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm, 
   // cycle with up to three kicks, a sequence kept finding a two-kick plan and never kicked its
   // last (matches: kick-off passes of three preparing kicks that left at 1.8 m a cycle, 20
   // degrees off, and were intercepted).
-  if (k.last_cycle == now - 1 && k.kicks_done < k.planned) {
-    k.last_cycle = now;
-    const int left = k.planned - k.kicks_done;
-    ++k.kicks_done;
+  if (auto c = k.next(wm, now)) {
     pass_receiver_ = k.receiver;
-    return kick_to(wm, k.target, k.speed, left);
+    return c;
   }
   if (auto c = decide_on_ball(wm, situation_, run_profiles_, set_play)) {
     events_.push_back(c->summary);
     const OnBallAction& a = c->search.chain.front();
     if (a.kind == OnBallKind::kPass || a.kind == OnBallKind::kThrough) last_pass_cycle_ = now;
-    if (c->kicks > 1) k = KickIntent{a.target, a.speed, now, 1, std::min(c->kicks, kMaxKicks), c->receiver_unum};
+    if (c->kicks > 1) k = KickIntent{{a.target, a.speed, now, 1, std::min(c->kicks, kMaxKicks)}, c->receiver_unum};
     pass_receiver_ = c->receiver_unum;
     return c->command;
   }

@@ -67,15 +67,9 @@ class TeamDecision {
   Situation situation_;  // rebuilt every decision: intercept table, press, marks, lines
   GoalieMemory goalie_mem_;
   RunProfiles run_profiles_;  // per player type, for the on-ball search's ball race
-  // A kick of several kicks under way: its target and speed, and the cycle of its last kick. The
-  // next kicks finish it instead of searching again (a new choice from a half-kicked ball sent
-  // passes in directions nobody had chosen).
-  struct KickIntent {
-    Vec2 target = Vec2::Zero();
-    double speed = 0.0;
-    long last_cycle = -1000;
-    int kicks_done = 0;
-    int planned = 0;   // the kicks the plan took when chosen
+  // A kick of several kicks under way (actions.h): finished instead of searching again (a new
+  // choice from a half-kicked ball sent passes in directions nobody had chosen).
+  struct KickIntent : KickSequence {
     int receiver = 0;  // unum of the pass's receiver, 0 for none
   };
   int pass_receiver_ = 0;
