@@ -110,14 +110,14 @@ std::vector<rcss::Command> to_commands(const std::vector<rcss::SExp>& cmds) {
   for (const auto& c : cmds) {
     const std::string_view h = c.head();
     if (h == "turn") {
-      if (auto m = command_number(c, 1)) out.push_back(rcss::cmd::turn(*m));
+      if (auto m = command_number(c, 0)) out.push_back(rcss::cmd::turn(*m));
     } else if (h == "turn_neck") {
-      if (auto m = command_number(c, 1)) out.push_back(rcss::cmd::turn_neck(*m));
+      if (auto m = command_number(c, 0)) out.push_back(rcss::cmd::turn_neck(*m));
     } else if (h == "kick") {
-      const auto p = command_number(c, 1), d = command_number(c, 2);
+      const auto p = command_number(c, 0), d = command_number(c, 1);
       if (p && d) out.push_back(rcss::cmd::kick(*p, *d));
     } else if (h == "dash") {
-      if (auto p = command_number(c, 1)) out.push_back(rcss::cmd::dash(*p, command_number(c, 2).value_or(0)));
+      if (auto p = command_number(c, 0)) out.push_back(rcss::cmd::dash(*p, command_number(c, 1).value_or(0)));
     }
   }
   return out;

@@ -33,6 +33,22 @@ TEST(DenoiseReplay, BundledSampleRunsAndDenoiserBeatsBaseline) {
   EXPECT_NE(json.str().find("\"recent\""), std::string::npos);
 }
 
+TEST(DenoiseReplay, RecordedCommandsReachTheWorldModel) {
+  // The .rcl's turns, necks and kicks are what the live player hands on_commands_sent. Without
+  // them a turn leaves the head unknown until the next see, and the dead-reckoned step between
+  // sees goes off in the old direction: on the sample, self over all cycles was 0.029 m without
+  // them and 0.016 m with them (both read their arguments from the first one on).
+  const std::string dir = std::string(PARALLAX_SOURCE_DIR) + "/data/sample";
+  ReplayOptions with;
+  with.estimators = {world::Estimator::kDenoiser};
+  ReplayOptions without = with;
+  without.use_commands = false;
+  const double a = mean_of(replay_match(dir, with), "denoiser", 0, false);
+  const double b = mean_of(replay_match(dir, without), "denoiser", 0, false);
+  EXPECT_LT(a, 0.7 * b);
+  EXPECT_LT(a, 0.02);
+}
+
 TEST(DenoiseReplay, Match01SubsetMargins) {
   const auto dir = test::shared_data_dir() / "match-01";
   if (!std::filesystem::exists(dir / "match.rcg.gz")) GTEST_SKIP() << "no " << dir;
@@ -45,6 +61,8 @@ TEST(DenoiseReplay, Match01SubsetMargins) {
   EXPECT_LT(mean_of(r, "denoiser", 0), 0.06);
   EXPECT_LT(mean_of(r, "denoiser", 0), 0.7 * mean_of(r, "baseline", 0));
   EXPECT_LT(mean_of(r, "baseline", 0), 0.08);
+  // Over all play-on cycles, sees or not (issue 13's target: at most 0.035 m).
+  EXPECT_LT(mean_of(r, "denoiser", 0, false), 0.025);
   // Ball, teammates, opponents when seen: clearly below B0.
   EXPECT_LT(mean_of(r, "denoiser", 1), 0.85 * mean_of(r, "baseline", 1));
   EXPECT_LT(mean_of(r, "denoiser", 2), mean_of(r, "baseline", 2) - 0.07);
