@@ -364,9 +364,12 @@ std::optional<rcss::Command> TeamDecision::body_command(const world::WorldModel&
   if (task == ModeTask::kKickOffPlaces) return before_kick_off(wm);
   if (task == ModeTask::kIdle) return std::nullopt;
   if (!wm.self().localized) return cmd::turn(60);
-  // Lost (neither seen nor heard of lately): look round for it.
-  if (!wm.ball().known() || wm.ball().info_age() > 20) return cmd::turn(60);
-  if (wm.ball().age > 6) {
+  // Never seen: the body keeps still while the neck sweeps (look_commands). A ball lost after
+  // being seen is searched for by the neck alone (ball_search.h): turning the body as well
+  // (60 a cycle, before) made the sees repeat two directions; meanwhile the team's play goes on
+  // with the estimate.
+  if (!wm.ball().known()) return cmd::turn(0);
+  if (ball_tracked(wm) && wm.ball().age > 6) {
     // Lost for a while and estimated behind us, beyond what the neck can bring into view: turn
     // the body towards the estimate (the view cone moves a wrong estimate on, so this searches).
     const double rel = geom::angle_diff_deg(geom::dir_deg(wm.ball().pos - wm.self().pos), wm.self().body);
@@ -402,13 +405,11 @@ std::vector<rcss::Command> TeamDecision::look_commands(const world::WorldModel& 
   rcss::ViewWidth width = wm.view_width();
   std::optional<FocusChoice> focus;
   if (!ball_tracked(wm)) {
-    // The ball is lost: a wide view sweeping from one side to the other, a view per step.
+    // The ball is lost: a wide view, a half circle per see (ball_search.h), starting on the side
+    // where it is believed to be.
     width = rcss::ViewWidth::kWide;
-    want = self.neck + neck_scan_ * 90.0;
-    if (want > sp.maxneckang || want < sp.minneckang) {
-      neck_scan_ = -neck_scan_;
-      want = self.neck + neck_scan_ * 90.0;
-    }
+    const double rel = wm.ball().known() ? geom::angle_diff_deg(geom::dir_deg(wm.ball().pos - self.pos), body_next) : 1.0;
+    want = ball_search_.neck(g.cycles_sensed(), wm.last_see_cycle(), sp.minneckang, sp.maxneckang, rel >= 0 ? 1 : -1);
   } else {
     LookNeeds needs;
     if (const Assignment* mark = my_mark(situation_, g.unum()))

@@ -8,6 +8,7 @@
 #include "physics/intercept.h"
 #include "rcss/commands.h"
 #include "skills/movement.h"
+#include "tactics/ball_search.h"
 #include "tactics/defence.h"
 #include "tactics/formation.h"
 #include "tactics/goalie.h"
@@ -93,7 +94,7 @@ class TeamDecision {
   bool taker_dashed_ = false;
   rcss::PlayMode lock_mode_;
   int last_body_turn_sign_ = 1;
-  int neck_scan_ = 1;
+  BallSearch ball_search_;
   skills::StaminaReserve reserve_;
   bool conceded_last_goal_ = false;
   int our_penalty_kicks_ = 0;  // shoot-out kicks of ours so far (the current one included)
