@@ -12,6 +12,8 @@ constexpr double kSelfWeight = 1.2; // our own position is known best, but matte
 constexpr double kReportRange = 30.0;
 // Of a player's last displacement, the share he keeps the next cycle (world/track_filter.cpp).
 constexpr double kKeep = 0.94;
+// Cycles without a teammate's report of the ball after which whoever sees it says it.
+constexpr int kUntoldBall = 2;
 
 // Where a player will be when the say is heard: his last displacement (the printed velocity is
 // after the decay) mostly kept.
@@ -39,7 +41,11 @@ std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_rece
   const auto& ball = wm.ball();
   const bool kicked = wm.kicked_now() && wm.ball_kickable();
   // Seen this cycle or the last (a normal view sees every other cycle): still as good as ours.
-  if (kicked || (ball.age <= 1 && world::nearest_teammate_to_ball(wm) == me)) {
+  // Said by the nearest, and by anyone who sees it when nobody has told us of it for
+  // kUntoldBall cycles: the nearest may have lost it (kicked past him, out of his cone), and
+  // then every teammate who saw it kept quiet because he was not the nearest.
+  const bool untold = ball.heard_age >= kUntoldBall;
+  if (kicked || (ball.age <= 1 && (untold || world::nearest_teammate_to_ball(wm) == me))) {
     const auto next = wm.ball_next();
     BallReport b;
     b.pos = next.pos;
@@ -85,7 +91,14 @@ int attention_target(const world::WorldModel& wm) {
   if (!wm.ball().known()) return 0;
   const int me = wm.game().unum();
   const int nearest = world::nearest_teammate_to_ball(wm);
-  return nearest != me ? nearest : world::nearest_teammate_to_ball(wm, me);
+  if (nearest == me) return world::nearest_teammate_to_ball(wm, me);
+  // Neither seen nor told of lately: the one we listen to does not see it either; the next
+  // nearest, who then says it if he sees it (choose_say), every other cycle.
+  if (wm.ball().info_age() >= kUntoldBall && wm.game().cycles_sensed() % 2 == 1) {
+    const int second = world::nearest_teammate_to_ball(wm, nearest);
+    if (second > 0 && second != me) return second;
+  }
+  return nearest;
 }
 
 }  // namespace parallax::comm

@@ -2,8 +2,10 @@
 // team reaches each listener per cycle (hear_max 1), chosen at random among the speakers unless
 // the listener attends to one; so the player every teammate attends to is the one nearest to the
 // ball (by the speaker's and the listener's own world models alike), and he says the ball. A
-// kicker always says the ball he has just kicked (and the receiver of a pass). Everyone else
-// says the numbered players he sees now, those nearest to the ball first, himself included.
+// kicker always says the ball he has just kicked (and the receiver of a pass). Whoever sees the
+// ball says it too when no teammate has told him of it for 2 cycles (the nearest has lost it).
+// Everyone else says the numbered players he sees now, those nearest to the ball first, himself
+// included.
 #pragma once
 
 #include <optional>
@@ -19,7 +21,9 @@ namespace parallax::comm {
 std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_receiver);
 
 // The teammate to attend to: the nearest to the ball other than us (he says the ball); when we
-// are nearest, the second nearest. 0: nobody (attention off).
+// are nearest, the second nearest. With the ball neither seen nor told of for 2 cycles, every
+// other cycle the second nearest (the nearest has lost it; whoever sees it then says it).
+// 0: nobody (attention off).
 int attention_target(const world::WorldModel& wm);
 
 }  // namespace parallax::comm

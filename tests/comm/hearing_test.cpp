@@ -4,6 +4,8 @@
 // to the teammate nearest the ball.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "comm/hearing.h"
 #include "comm/say_codec.h"
 #include "comm/say_policy.h"
@@ -149,10 +151,15 @@ TEST(SayPolicy, TheNearestSaysTheBallTheOthersThePlayers) {
   const auto m = decode(*text);
   ASSERT_TRUE(m && m->ball);
   EXPECT_LT(geom::dist(m->ball->pos, near.ball_next().pos), 0.1);
-  // A teammate seen right at the ball: he is nearest, we say players, ourselves among them.
+  // A teammate seen right at the ball: he is nearest and tells us of it, we say players,
+  // ourselves among them.
   WorldModel far = seeing(6, {-30, 4}, {-10, 5}, Estimator::kDenoiser, " ((p \"Parallax\" 9) 19.1 3 0 0 0 0)");
   EXPECT_EQ(world::nearest_teammate_to_ball(far), 9);
   EXPECT_EQ(attention_target(far), 9);
+  BallReport told;
+  told.pos = far.ball().pos;
+  told.vel = far.ball().vel;
+  ASSERT_TRUE(apply_heard(heard_from(9, *encode(told), 3), far));
   const auto m2 = decode(*choose_say(far, 0));
   ASSERT_TRUE(m2 && m2->players);
   bool me = false;
@@ -161,6 +168,32 @@ TEST(SayPolicy, TheNearestSaysTheBallTheOthersThePlayers) {
   // When we are nearest we attend to the second nearest.
   WorldModel nearest = seeing(6, {-11, 5}, {-10, 5}, Estimator::kDenoiser, " ((p \"Parallax\" 9) 10.0 3 0 0 0 0)");
   EXPECT_EQ(attention_target(nearest), 9);
+}
+
+TEST(SayPolicy, WhenTheNearestTellsNothingWhoeverSeesTheBallSaysIt) {
+  // Our no. 9 is nearer to the ball, but nobody has told us of it (he has lost it: kicked past
+  // him): we see it, so we say it.
+  WorldModel wm = seeing(6, {-30, 4}, {-10, 5}, Estimator::kDenoiser, " ((p \"Parallax\" 9) 19.1 3 0 0 0 0)");
+  ASSERT_EQ(world::nearest_teammate_to_ball(wm), 9);
+  ASSERT_GE(wm.ball().heard_age, 2);
+  const auto m = decode(*choose_say(wm, 0));
+  ASSERT_TRUE(m && m->ball);
+  EXPECT_LT(geom::dist(m->ball->pos, wm.ball_next().pos), 0.1);
+}
+
+TEST(SayPolicy, WithTheBallUntoldWeListenToTheSecondNearestEveryOtherCycle) {
+  // No. 9 at the ball, no. 10 a little farther; we lose sight of the ball and hear nothing.
+  WorldModel wm = seeing(6, {-30, 4}, {-10, 5}, Estimator::kDenoiser,
+                         " ((p \"Parallax\" 9) 19.1 3 0 0 0 0) ((p \"Parallax\" 10) 17 8 0 0 0 0)");
+  ASSERT_EQ(world::nearest_teammate_to_ball(wm), 9);
+  ASSERT_EQ(world::nearest_teammate_to_ball(wm, 9), 10);
+  EXPECT_EQ(attention_target(wm), 9);  // the ball just seen: the nearest
+  std::set<int> heard;
+  for (int t = 4; t <= 7; ++t) {
+    wm.on_message(parse(test::sb(t)));
+    heard.insert(attention_target(wm));
+  }
+  EXPECT_EQ(heard, (std::set<int>{9, 10}));
 }
 
 TEST(SayPolicy, AKickerSaysTheKickedBallAndItsReceiver) {
