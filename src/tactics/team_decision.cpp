@@ -433,7 +433,12 @@ std::vector<rcss::Command> TeamDecision::look_commands(const world::WorldModel& 
     setup.cycles_since_see = wm.last_see_cycle() < 0 ? 0 : static_cast<int>(g.cycles_sensed() - wm.last_see_cycle());
     setup.current = wm.view_width();
     setup.ball_decay = sp.ball_decay;
-    if (needs.goalie_guard) setup.normal_ok = setup.wide_ok = false;
+    // Narrow only while the neck can hold the ball in it (90 + 30 degrees from the body): with
+    // the ball farther round, a wider view is his only way to see it.
+    if (needs.goalie_guard &&
+        std::fabs(geom::angle_diff_deg(geom::dir_deg(wm.ball().pos - self.pos), body_next)) <=
+            sp.maxneckang + view_half_angle(rcss::ViewWidth::kNarrow, sp.visible_angle))
+      setup.normal_ok = setup.wide_ok = false;
     const ViewPlan plan = plan_view(setup, targets);
     want = plan.neck;
     width = plan.width;

@@ -75,6 +75,41 @@ TEST(GoalieCatchRace, APassAcrossTheGoalMouthInFrontOfHimIsHisByHand) {
   EXPECT_LT(catch_intercept(sp, type, upfield, far, cs).cycles, 0);
 }
 
+TEST(GoalieGuard, FacesAcrossTheGoalTheWayFromWhichHeSeesTheBall) {
+  // He faces +y across the goal (head +90) and has just chosen that way; the ball is 42 degrees
+  // to the right of straight out, 132 degrees from his body: no neck brings it into his narrow
+  // view. He chooses to face -y, even within the hold on turning round.
+  const geom::Vec2 me(-50.0, 3.0), ball(-40.0, -6.0);
+  world::WorldModel wm("Parallax");
+  wm.on_message(parse("(init l 1 before_kick_off)"));
+  wm.on_message(parse("(change_player_type l 1 goalie)"));
+  wm.on_message(parse("(hear 1 referee play_on)"));
+  for (int t = 1; t <= 3; ++t) {
+    wm.on_message(parse(sb(t)));
+    wm.on_message(parse(make_see(t, me, 90.0, ball)));
+  }
+  ASSERT_NEAR(wm.self().body, 90.0, 2.0);
+  GoalieMemory mem;
+  mem.guard_body = 90.0;
+  mem.guard_turned = wm.game().cycles_sensed();
+  goalie_guard(wm, mem, std::nullopt);
+  EXPECT_EQ(mem.guard_body, -90.0);
+  // With the ball where facing +y sees it (30 degrees left of straight out), he keeps facing +y.
+  world::WorldModel wm2("Parallax");
+  wm2.on_message(parse("(init l 1 before_kick_off)"));
+  wm2.on_message(parse("(change_player_type l 1 goalie)"));
+  wm2.on_message(parse("(hear 1 referee play_on)"));
+  for (int t = 1; t <= 3; ++t) {
+    wm2.on_message(parse(sb(t)));
+    wm2.on_message(parse(make_see(t, me, 90.0, geom::Vec2(-40.0, 9.0))));
+  }
+  GoalieMemory mem2;
+  mem2.guard_body = 90.0;
+  mem2.guard_turned = wm2.game().cycles_sensed();
+  goalie_guard(wm2, mem2, std::nullopt);
+  EXPECT_EQ(mem2.guard_body, 90.0);
+}
+
 TEST(GoalieThrow, OnlyARealFreeTeammateGetsTheThrow) {
   const Vec2 from(-47.0, 9.2);  // a goal kick
   // A centre back 12 m away with an opponent 5 m from him: not free (a match's goal kicks of
