@@ -104,6 +104,12 @@ GoalieReachTable::GoalieReachTable(const rcss::ServerParams& sp, const rcss::Pla
   // distances. The fewest cycles over the directions, in hundredths.
   constexpr int kMaxCycles = 30;
   const int r_cells = static_cast<int>(std::ceil(reach / kStep)) + 1;
+  // The catch direction is within min/max_catch_angle (+-90) of the body, and the catch area
+  // is catchable_area_w wide: behind his body line he catches only within half that width of it
+  // (less the margin `reach` leaves against the catch radius). A ball passing behind his back
+  // farther off is his by a kick only.
+  const double back = std::max(0.0, std::min(reach, 0.5 * sp.catchable_area_w - (catch_radius(sp, type, 1.0) - reach)));
+  const bool all_round = sp.max_catch_angle >= 180.0 && sp.min_catch_angle <= -180.0;
   for (int dir = -180; dir < 180; dir += 5) {
     PlayerState s;
     s.body = 0.0;
@@ -124,7 +130,7 @@ GoalieReachTable::GoalieReachTable(const rcss::ServerParams& sp, const rcss::Pla
           if (!in_table(ix, iy)) continue;
           const Vec2 cell(ix * kStep, iy * kStep);
           const double d_now = geom::dist(cell, s.pos);
-          if (d_now > reach) continue;
+          if (d_now > reach || (!all_round && cell.x() - s.pos.x() < -back)) continue;
           double t = n;
           const double d_before = geom::dist(cell, prev);
           if (n > 0 && d_before > reach) t = n - 1 + (d_before - reach) / (d_before - d_now);

@@ -298,9 +298,15 @@ TEST_F(GoalieGuardTest, ReachTableStepsForwardFasterThanBackAndSideways) {
   EXPECT_GT(table.cycles(Vec2(3.0, 0.0)), 2.0);
   EXPECT_LE(table.cycles(Vec2(3.0, 0.0)), 3.0);
   EXPECT_NEAR(table.cycles(Vec2(3.0, 0.0)), 2.0 + (1.9 - 1.44) / (2.38 - 1.44), 0.1);
-  // Backward at back_dash_rate 0.7: 0.42, 1.01, 1.67, 2.35 m.
-  EXPECT_GT(table.cycles(Vec2(-3.0, 0.0)), 3.0);
-  EXPECT_LE(table.cycles(Vec2(-3.0, 0.0)), 4.0);
+  // Behind his body line he catches only within 0.3 m of it (half the catch area's width less
+  // the margin: the catch direction is within +-90 degrees of his body), in front within 1.1 m.
+  EXPECT_GT(table.cycles(Vec2(-1.0, 0.0)), 0.0);
+  EXPECT_EQ(table.cycles(Vec2(-0.2, 1.0)), 0.0);
+  EXPECT_GT(table.cycles(Vec2(-0.5, 1.0)), 0.0);
+  // Backward at back_dash_rate 0.7: 0.42, 1.01, 1.67, 2.35, 3.0 m; to within 0.3 m of a point
+  // 3 m behind him, part way through the fifth.
+  EXPECT_GT(table.cycles(Vec2(-3.0, 0.0)), 4.0);
+  EXPECT_LE(table.cycles(Vec2(-3.0, 0.0)), 5.0);
   // Sideways (side_dash_rate 0.4) is slower still, whichever dash direction is best.
   EXPECT_GT(table.cycles(Vec2(0.0, 3.0)), 4.0);
   EXPECT_EQ(table.cycles(Vec2(0.0, 3.0)), table.cycles(Vec2(0.0, -3.0)));
