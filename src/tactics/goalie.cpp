@@ -200,6 +200,9 @@ physics::InterceptResult catch_intercept(const rcss::ServerParams& sp, const rcs
   opt.control_buffer = 0.0;
   const physics::InterceptResult r = physics::intercept(sp, type, self, path, opt, radius);
   if (r.cycles < 0) return none;
+  // Within the radius now: his catch must reach it as he stands (the catch direction is within
+  // +-90 degrees of his body; a ball 0.8 m behind his back is not his by hand).
+  if (r.cycles == 0 && catch_probability(sp, type, self.pos, self.body, r.ball_pos) < kMinCatchProbability) return none;
   CatchSituation at = cs;
   at.ball = r.ball_pos;
   return catch_allowed(sp, at, 0.3) ? r : none;

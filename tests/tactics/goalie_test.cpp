@@ -110,6 +110,25 @@ TEST(GoalieGuard, FacesAcrossTheGoalTheWayFromWhichHeSeesTheBall) {
   EXPECT_EQ(mem2.guard_body, 90.0);
 }
 
+TEST(GoalieCatchRace, ABallBehindHisBackWithinTheRadiusIsNotHisByHand) {
+  // He faces +y across the goal; the ball is 0.9 m from him on his back side (towards -y), within
+  // the catch radius but not the catch area (catch directions +-90 degrees of the body).
+  const rcss::ServerParams sp;
+  const rcss::PlayerType type = rcss::default_player_type(sp);
+  physics::PlayerState me;
+  me.pos = Vec2(-48.6, 2.8);
+  me.body = 97.0;
+  CatchSituation cs;
+  cs.play_on = true;
+  cs.last_kicker = Kicker::kOpponent;
+  const auto behind = physics::ball_path(sp, physics::BallState{Vec2(-48.5, 1.9), Vec2(-2.0, -1.5)}, 20);
+  const auto r = catch_intercept(sp, type, me, behind, cs);
+  EXPECT_NE(r.cycles, 0);
+  // The same ball in front of him (on his +y side) is his at once.
+  const auto front = physics::ball_path(sp, physics::BallState{Vec2(-48.5, 3.7), Vec2(-2.0, 1.5)}, 20);
+  EXPECT_EQ(catch_intercept(sp, type, me, front, cs).cycles, 0);
+}
+
 TEST(GoalieThrow, OnlyARealFreeTeammateGetsTheThrow) {
   const Vec2 from(-47.0, 9.2);  // a goal kick
   // A centre back 12 m away with an opponent 5 m from him: not free (a match's goal kicks of
