@@ -16,19 +16,26 @@ using test::make_see;
 using test::parse;
 using test::sb;
 
-TEST(GoalieClear, ABallHeMayNotCatchIsClearedInOneKickAtTheWing) {
-  // The goalie with the ball just behind him at his goal, a teammate's back pass: no catch.
-  // He clears it in one kick at the wing; the plan of up to three kicks started with a preparing
-  // kick that moved the ball round him towards the goal line (a match: into our goal).
-  const geom::Vec2 me(-50.0, 0.0), ball(-50.55, 0.2);
+// Our goalie in play_on at `me` with the head at `head` (global), having seen `ball` for three
+// cycles.
+world::WorldModel goalie_seeing(const geom::Vec2& me, double head, const geom::Vec2& ball) {
   world::WorldModel wm("Parallax");
   wm.on_message(parse("(init l 1 before_kick_off)"));
   wm.on_message(parse("(change_player_type l 1 goalie)"));
   wm.on_message(parse("(hear 1 referee play_on)"));
   for (int t = 1; t <= 3; ++t) {
     wm.on_message(parse(sb(t)));
-    wm.on_message(parse(make_see(t, me, 0.0, ball)));
+    wm.on_message(parse(make_see(t, me, head, ball)));
   }
+  return wm;
+}
+
+TEST(GoalieClear, ABallHeMayNotCatchIsClearedInOneKickAtTheWing) {
+  // The goalie with the ball just behind him at his goal, a teammate's back pass: no catch.
+  // He clears it in one kick at the wing; the plan of up to three kicks started with a preparing
+  // kick that moved the ball round him towards the goal line (a match: into our goal).
+  const geom::Vec2 me(-50.0, 0.0), ball(-50.55, 0.2);
+  const world::WorldModel wm = goalie_seeing(me, 0.0, ball);
   ASSERT_TRUE(wm.game().goalie());
   ASSERT_TRUE(wm.ball_kickable());
   GoalieMemory mem;
@@ -80,14 +87,7 @@ TEST(GoalieGuard, FacesAcrossTheGoalTheWayFromWhichHeSeesTheBall) {
   // to the right of straight out, 132 degrees from his body: no neck brings it into his narrow
   // view. He chooses to face -y, even within the hold on turning round.
   const geom::Vec2 me(-50.0, 3.0), ball(-40.0, -6.0);
-  world::WorldModel wm("Parallax");
-  wm.on_message(parse("(init l 1 before_kick_off)"));
-  wm.on_message(parse("(change_player_type l 1 goalie)"));
-  wm.on_message(parse("(hear 1 referee play_on)"));
-  for (int t = 1; t <= 3; ++t) {
-    wm.on_message(parse(sb(t)));
-    wm.on_message(parse(make_see(t, me, 90.0, ball)));
-  }
+  const world::WorldModel wm = goalie_seeing(me, 90.0, ball);
   ASSERT_NEAR(wm.self().body, 90.0, 2.0);
   GoalieMemory mem;
   mem.guard_body = 90.0;
@@ -95,14 +95,7 @@ TEST(GoalieGuard, FacesAcrossTheGoalTheWayFromWhichHeSeesTheBall) {
   goalie_guard(wm, mem, std::nullopt);
   EXPECT_EQ(mem.guard_body, -90.0);
   // With the ball where facing +y sees it (30 degrees left of straight out), he keeps facing +y.
-  world::WorldModel wm2("Parallax");
-  wm2.on_message(parse("(init l 1 before_kick_off)"));
-  wm2.on_message(parse("(change_player_type l 1 goalie)"));
-  wm2.on_message(parse("(hear 1 referee play_on)"));
-  for (int t = 1; t <= 3; ++t) {
-    wm2.on_message(parse(sb(t)));
-    wm2.on_message(parse(make_see(t, me, 90.0, geom::Vec2(-40.0, 9.0))));
-  }
+  const world::WorldModel wm2 = goalie_seeing(me, 90.0, geom::Vec2(-40.0, 9.0));
   GoalieMemory mem2;
   mem2.guard_body = 90.0;
   mem2.guard_turned = wm2.game().cycles_sensed();
