@@ -10,6 +10,7 @@
 #include "skills/movement.h"
 #include "tactics/actions.h"
 #include "tactics/skill_bridge.h"
+#include "tactics/view_policy.h"
 
 namespace parallax::tactics {
 
@@ -39,11 +40,12 @@ constexpr double kGuardReach = 1.1;
 // rolls, and he had turned round four times in ten cycles).
 constexpr double kTurnRoundGain = 1.0;
 constexpr long kTurnRoundHold = 20;
-// The ball's direction from the guard's body within which his narrow view (30 degrees each side)
-// can hold it with the neck (90): less a margin for the ball's motion. Facing across the goal
-// the other way from the ball, he could not see it (a match: the ball rolled across in front of
-// him at 127 degrees from his body, unseen for 6 cycles, and was shot past him).
-constexpr double kGuardSeesBall = 110.0;
+// The guard faces the way from which his narrow view can hold the ball with the neck, this far
+// inside the cone's edge (the ball moves): 110 degrees from his body with the default
+// parameters. Facing across the goal the other way from the ball, he could not see it (a match:
+// the ball rolled across in front of him at 127 degrees from his body, unseen for 6 cycles, and
+// was shot past him).
+constexpr double kGuardSeesBallMargin = 10.0;
 // On a shot's path within this: he stays where he is.
 constexpr double kOnPathTolerance = 0.2;
 
@@ -340,7 +342,11 @@ rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem, std::
   // He faces the way from which he can see the ball; otherwise the other way is weighed every
   // 4th cycle (the search costs about 0.3 ms a way).
   const double ball_dir = geom::dir_deg(wm.ball().pos - wm.self().pos);
-  auto sees_ball = [&](double body) { return std::fabs(geom::angle_diff_deg(ball_dir, body)) <= kGuardSeesBall; };
+  const auto& sp = g.server();
+  auto sees_ball = [&](double body) {
+    return neck_can_hold(ball_dir, body, rcss::ViewWidth::kNarrow, sp.visible_angle, sp.minneckang, sp.maxneckang,
+                         kGuardSeesBallMargin);
+  };
   const bool must_turn = !sees_ball(mem.guard_body) && sees_ball(-mem.guard_body);
   const bool may_turn = must_turn || (now - mem.guard_turned >= kTurnRoundHold && now % 4 == 0 && sees_ball(-mem.guard_body));
   const GuardSpot other = may_turn ? minimax_guard(ball, -mem.guard_body, mem.reach) : keep;

@@ -435,9 +435,8 @@ std::vector<rcss::Command> TeamDecision::look_commands(const world::WorldModel& 
     setup.ball_decay = sp.ball_decay;
     // Narrow only while the neck can hold the ball in it (90 + 30 degrees from the body): with
     // the ball farther round, a wider view is his only way to see it.
-    if (needs.goalie_guard &&
-        std::fabs(geom::angle_diff_deg(geom::dir_deg(wm.ball().pos - self.pos), body_next)) <=
-            sp.maxneckang + view_half_angle(rcss::ViewWidth::kNarrow, sp.visible_angle))
+    if (needs.goalie_guard && neck_can_hold(geom::dir_deg(wm.ball().pos - self.pos), body_next, rcss::ViewWidth::kNarrow,
+                                            sp.visible_angle, sp.minneckang, sp.maxneckang))
       setup.normal_ok = setup.wide_ok = false;
     const ViewPlan plan = plan_view(setup, targets);
     want = plan.neck;

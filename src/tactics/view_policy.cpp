@@ -176,6 +176,13 @@ double view_half_angle(rcss::ViewWidth w, double visible_angle) {
   return visible_angle * 2.0 / 3.0;
 }
 
+bool neck_can_hold(double dir, double body, rcss::ViewWidth w, double visible_angle, double neck_min,
+                   double neck_max, double margin) {
+  const double rel = geom::angle_diff_deg(dir, body);
+  const double half = view_half_angle(w, visible_angle) - margin;
+  return rel <= neck_max + half && rel >= neck_min - half;
+}
+
 int see_interval(rcss::ViewWidth w) {
   switch (w) {
     case rcss::ViewWidth::kNarrow: return 1;

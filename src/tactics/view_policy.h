@@ -54,6 +54,10 @@ struct ViewPlan {
 
 // Full and half cone angle of a view width (synchronous see, v18+).
 double view_half_angle(rcss::ViewWidth w, double visible_angle = 90.0);
+// Whether some neck angle in [neck_min, neck_max] puts the global direction `dir` into the cone
+// of width `w` round a body facing `body`, at least `margin` degrees inside its edge.
+bool neck_can_hold(double dir, double body, rcss::ViewWidth w, double visible_angle, double neck_min,
+                   double neck_max, double margin = 0.0);
 // Cycles between sees of a width, and until the next one when the last came `since` cycles ago
 // (the server's counter is not reset by a change of width).
 int see_interval(rcss::ViewWidth w);

@@ -35,6 +35,17 @@ bool in_cone(const Vec2& self, double head, double half, const Vec2& p) {
   return std::fabs(geom::angle_diff_deg(geom::dir_deg(p - self), head)) <= half;
 }
 
+TEST(ViewPolicy, NeckCanHoldAPointWithinNeckRangePlusHalfTheCone) {
+  // Narrow: 30 degrees each side; the neck -90..90: up to 120 degrees from the body either way.
+  EXPECT_TRUE(neck_can_hold(120.0, 0.0, rcss::ViewWidth::kNarrow, 90.0, -90.0, 90.0));
+  EXPECT_FALSE(neck_can_hold(121.0, 0.0, rcss::ViewWidth::kNarrow, 90.0, -90.0, 90.0));
+  EXPECT_TRUE(neck_can_hold(-110.0, 0.0, rcss::ViewWidth::kNarrow, 90.0, -90.0, 90.0, 10.0));
+  EXPECT_FALSE(neck_can_hold(-111.0, 0.0, rcss::ViewWidth::kNarrow, 90.0, -90.0, 90.0, 10.0));
+  // Angles wrap: a body at 97 and a point at -84 are 179 degrees apart; wide holds it, narrow not.
+  EXPECT_FALSE(neck_can_hold(-84.0, 97.0, rcss::ViewWidth::kNarrow, 90.0, -90.0, 90.0));
+  EXPECT_TRUE(neck_can_hold(-84.0, 97.0, rcss::ViewWidth::kWide, 90.0, -90.0, 90.0));
+}
+
 TEST(ViewPolicy, SeeTimingFollowsTheServersCounter) {
   EXPECT_EQ(cycles_to_next_see(ViewWidth::kNarrow, 0), 1);
   EXPECT_EQ(cycles_to_next_see(ViewWidth::kNormal, 0), 2);
