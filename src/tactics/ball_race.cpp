@@ -94,7 +94,7 @@ RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_v
       qpow[static_cast<std::size_t>(i)] = qp * p.decay;
       const Vec2 from = p.pos + p.vel * ((1.0 - qp) / (1.0 - p.decay));
       if (p.teammate) {
-        if (!opt.mates || r.mate >= 0 || p.offside) continue;
+        if (!opt.mates || r.mate >= 0 || p.offside || step < opt.mate_min_step) continue;
         if (can_reach_from(p, from, b, t, -p.uncertainty)) {
           r.mate = i;
           r.mate_cycle = t;

@@ -71,6 +71,9 @@ struct RaceOptions {
   int skip = -1;          // a player index left out (the kicker of a dribble, say)
   bool mates = true;      // teammates race too (false: only opponents, e.g. a dribble)
   int follow = 4;         // after the first arrival, how many more cycles to look for the other side
+  // Cycles the ball travels before a teammate may take it: one standing by the kick (two of ours
+  // at the ball) does not receive a kick meant to travel, he has no cycle to see it coming.
+  int mate_min_step = 0;
 };
 
 // Whether player `p` can control a ball at `b` after `t` cycles of moving, with `extra` metres

@@ -17,6 +17,11 @@ constexpr double kSafeMargin = 4.0;      // cycles of margin when no opponent ge
 // HELIOS base): kicks the model gave 0.99 or more arrived at 83-86 % as passes to a teammate but
 // at 52-72 % as through balls and kicks into space, which travel longer.
 constexpr double kMarginLossPerCycle = 0.15;
+// A kick is received by a teammate no sooner than its second cycle of travel: in 10 matches 5 %
+// of our kicks left the ball with another of ours within 2 m of it, and the race had him
+// "receive" a 30 m pass at once (chance 1, worth the ball where it was); 32 of those 87 balls
+// went to them.
+constexpr int kMateMinStep = 2;
 constexpr double kDribbleLead = 0.4;     // the dribbled ball ends this far ahead of us
 constexpr double kTackleExtra = 0.5;     // a dribble must also stay out of tackle range
 constexpr double kHoldCost = 2.0;        // what holding the ball a cycle gives away
@@ -81,6 +86,7 @@ OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallK
   RaceOptions ro;
   ro.delay = a.kicks - 1 + later_delay(state);
   ro.skip = state.holder;
+  ro.mate_min_step = kMateMinStep;
   const Vec2 vel = geom::polar(speed, dir);
   if (after_touch) ++ro.delay;
   const RaceResult r = after_touch ? race(field, state.ball + vel, vel * field.sp->ball_decay, ro)
@@ -164,7 +170,12 @@ OnBallAction evaluate_dribble(const RaceField& field, const HolderState& state, 
   ro.delay = later_delay(state);
   ro.horizon = steps + 3;
   const RaceResult r = race(f, state.ball, geom::polar(speed, dir), ro);
-  const double margin = r.opp >= 0 ? r.opp_cycle - steps - ro.delay : kSafeMargin;
+  // An opponent who gets to the ball only after we have it again presses the next action, he
+  // does not win this one: a cycle's more margin than a race to the same ball (we have it and
+  // may kick it first). Before, an opponent 9 m off made every dribble in the open worth less
+  // than holding the ball (0.92 at 5 cycles), and holding was our commonest on-ball choice.
+  const int gap = r.opp >= 0 ? r.opp_cycle - steps - ro.delay : 0;
+  const double margin = r.opp < 0 ? kSafeMargin : gap > 0 ? gap + 1.0 : gap;
   a.chance = margin_probability(margin);
   a.lost_at = r.opp >= 0 ? r.opp_ball : a.end;
   a.success_value = FieldValue::ours(a.end) - FieldValue::kPerCycle * steps;

@@ -9,8 +9,11 @@ namespace parallax::tactics {
 namespace {
 constexpr double kSearchRadius = 6.0;  // candidate spots this far around the pushed spot
 constexpr double kLaneClear = 4.0;     // an opponent nearer the lane than this blocks it (at 10 m)
-constexpr double kRoom = 5.0;          // an opponent nearer than this marks the spot
+constexpr double kMateRoom = 6.0;      // a teammate nearer than this crowds the spot
+constexpr double kKeepBonus = 1.5;     // last cycle's spot is worth this much more
 }  // namespace
+
+double support_room(Role role) { return role == Role::kForward ? 3.0 : 5.0; }
 
 double support_push(Role role) {
   switch (role) {
@@ -23,13 +26,18 @@ double support_push(Role role) {
   return 0.0;
 }
 
-double support_score(const Vec2& spot, const Vec2& anchor, const Vec2& ball, const std::vector<Vec2>& opponents) {
+double support_score(const Vec2& spot, const Vec2& anchor, const SupportScene& scene) {
+  const Vec2& ball = scene.ball;
   double score = 0.3 * (spot.x() - anchor.x()) - 0.4 * geom::dist(spot, anchor);
+  for (const Vec2& m : scene.teammates) {
+    const double d = geom::dist(m, spot);
+    if (d < kMateRoom) score -= 1.0 * (kMateRoom - d);
+  }
   const Vec2 lane = spot - ball;
   const double len = lane.norm();
-  for (const Vec2& o : opponents) {
+  for (const Vec2& o : scene.opponents) {
     const double d = geom::dist(o, spot);
-    if (d < kRoom) score -= 2.0 * (kRoom - d);
+    if (d < scene.room) score -= 2.0 * (scene.room - d);
     if (len < 1.0) continue;
     const Vec2 rel = o - ball;
     const double along = rel.dot(lane) / (len * len);
@@ -42,20 +50,33 @@ double support_score(const Vec2& spot, const Vec2& anchor, const Vec2& ball, con
   return score;
 }
 
-Vec2 support_position(const Vec2& formation_spot, Role role, const Vec2& ball, double offside_x,
-                      const std::vector<Vec2>& opponents) {
+Vec2 support_position(const Vec2& formation_spot, Role role, double offside_x, const SupportScene& scene_in,
+                      const std::optional<Vec2>& previous) {
+  SupportScene scene = scene_in;
+  scene.room = support_room(role);
   const double max_x = std::max(offside_x - 1.0, -50.0);
   Vec2 anchor = formation_spot;
   anchor.x() = std::min(anchor.x() + support_push(role), max_x);
   Vec2 best = anchor;
-  double best_score = support_score(anchor, anchor, ball, opponents);
+  double best_score = support_score(anchor, anchor, scene);
+  if (previous) {
+    const Vec2 kept(std::min(previous->x(), max_x), previous->y());
+    // Only while it is still near the pushed spot (the ball moves it on).
+    if (geom::dist(kept, anchor) <= kSearchRadius + 1.0) {
+      const double s = support_score(kept, anchor, scene) + kKeepBonus;
+      if (s > best_score) {
+        best_score = s;
+        best = kept;
+      }
+    }
+  }
   for (int ring = 1; ring <= 2; ++ring) {
     const double r = kSearchRadius * ring / 2.0;
     for (int k = 0; k < 8; ++k) {
       Vec2 c = anchor + geom::polar(r, 45.0 * k);
       c.x() = std::clamp(c.x(), -50.0, max_x);
       c.y() = std::clamp(c.y(), -32.0, 32.0);
-      const double s = support_score(c, anchor, ball, opponents);
+      const double s = support_score(c, anchor, scene);
       if (s > best_score) {
         best_score = s;
         best = c;

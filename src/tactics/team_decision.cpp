@@ -345,13 +345,20 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
   // A teammate has (or is getting) the ball: stand where a pass can reach us, ahead of the
   // formation spot and off the lanes they block; always onside.
   if (s.our_cycles >= 0 && g.unum() != 1) {
-    std::vector<Vec2> opps;
+    SupportScene scene;
     for (const auto& o : wm.opponents())
-      if (o.age <= 10) opps.push_back(o.pos);
-    const Vec2 ball_at = s.table.fastest_teammate() >= 0
-                             ? s.table.results()[static_cast<std::size_t>(s.table.fastest_teammate())].ball_pos
-                             : ball;
-    target = support_position(target, formations_.role(g.unum()), ball_at, s.offside_line_x, opps);
+      if (o.age <= 10) scene.opponents.push_back(o.pos);
+    for (const auto& m : wm.teammates())
+      if (m.age <= 10 && m.unum != g.unum()) scene.teammates.push_back(m.pos);
+    scene.ball = s.table.fastest_teammate() >= 0
+                     ? s.table.results()[static_cast<std::size_t>(s.table.fastest_teammate())].ball_pos
+                     : ball;
+    const long now = g.cycles_sensed();
+    const std::optional<Vec2> previous =
+        now - support_cycle_ <= 2 ? std::optional<Vec2>(support_spot_) : std::nullopt;
+    target = support_position(target, formations_.role(g.unum()), s.offside_line_x, scene, previous);
+    support_spot_ = target;
+    support_cycle_ = now;
   }
   // Stay onside: not beyond the second-last opponent or the ball, whichever is further.
   target.x() = std::min(target.x(), s.offside_line_x - 0.8);

@@ -79,6 +79,8 @@ class TeamDecision {
   int last_marked_ = -1;  // the receiver of a teammate's pass we heard of lately (0: none)
   KickIntent kick_intent_;
   long last_pass_cycle_ = -1000;  // when we last played a pass
+  Vec2 support_spot_ = Vec2::Zero();  // the support spot last chosen (support.h), and when
+  long support_cycle_ = -1000;
   // The teammate who has just passed (0: none) and when we saw it: he is left out of who goes
   // for the ball while his pass travels, as he leaves it himself.
   int passer_unum_ = 0;

@@ -204,6 +204,43 @@ TEST(OnBall, TheChainFindsPassThenShotWhereNoSingleActionShoots) {
   EXPECT_GT(chain.value, single.value + 50.0);
 }
 
+TEST(OnBall, ATeammateBesideTheKickDoesNotReceiveIt) {
+  // Two of ours at the ball: a 20 m pass at an opponent standing on its lane is lost, even with
+  // the other one a metre from the kick (before, the race had him receive it at once, chance 1).
+  Scene s(Vec2(0, 0));
+  const int beside = s.mate(Vec2(0.8, 0.9), 7);
+  const int far_mate = s.mate(Vec2(20, 0), 9);
+  s.opp(Vec2(10, 0.5), 4);
+  const OnBallAction a = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(20, 0), 2.0, far_mate);
+  EXPECT_NE(a.next_holder, beside);
+  EXPECT_LT(a.chance, 0.35);
+  // A slow ball he can still reach on its second cycle is his.
+  const OnBallAction slow = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(20, 0), 0.6, far_mate);
+  EXPECT_EQ(slow.next_holder, beside);
+  EXPECT_GE(slow.cycles, 2);
+}
+
+TEST(OnBall, AnOpponentArrivingAfterTheDribbleOnlyPressesIt) {
+  // An opponent 11 m ahead on the left: a 4-dash dribble straight on ends before he gets to the
+  // ball, so it is not lost the way a ball he races us to is (a tie: 0.31). Arriving one cycle
+  // after it ends counts as two cycles of margin.
+  Scene s(Vec2(0, 0), 0.0);
+  s.opp(Vec2(9.5, 5.0), 5);
+  const OnBallAction d = evaluate_dribble(s.field, s.root, 0.0, 4);
+  RaceField f = s.field;
+  for (auto& p : f.players)
+    if (!p.teammate) p.control += 0.5;
+  RaceOptions ro;
+  ro.mates = false;
+  ro.skip = 0;
+  ro.horizon = d.cycles + 3;
+  const RaceResult r = race(f, s.root.ball, geom::polar(d.speed, 0.0), ro);
+  ASSERT_GE(r.opp, 0);
+  ASSERT_GT(r.opp_cycle, d.cycles);
+  EXPECT_NEAR(d.chance, margin_probability(r.opp_cycle - d.cycles + 1.0), 1e-9);
+  EXPECT_GT(d.chance, 0.9);
+}
+
 TEST(OnBall, OffsideTeammatesAreNotPassedTo) {
   Scene s(Vec2(10, 0));
   const int m = s.mate(Vec2(30, 0), 9);
