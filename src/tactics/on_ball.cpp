@@ -17,6 +17,7 @@ constexpr int kMaxMateAge = 10;
 constexpr int kMaxOppAge = 30;
 constexpr double kMaxOppUncertainty = 8.0;
 constexpr double kMaxMateUncertainty = 2.0;
+constexpr double kRunningSpeed = 0.4;  // m a cycle: a teammate this fast is taken to face his run
 
 bool in_their_penalty_area(const Vec2& p) { return p.x() > 36.0 && std::fabs(p.y()) < 20.16; }
 }  // namespace
@@ -50,6 +51,12 @@ std::optional<double> fresh_body(const world::PlayerState& p) {
 
 }  // namespace
 
+std::optional<double> mate_race_body(const world::PlayerState& p) {
+  if (auto b = fresh_body(p)) return b;
+  if (p.vel.norm() >= kRunningSpeed) return geom::dir_deg(p.vel);
+  return std::nullopt;
+}
+
 RaceField race_field(const world::WorldModel& wm, RunProfiles& profiles) {
   const auto& g = wm.game();
   const auto& sp = g.server();
@@ -62,7 +69,7 @@ RaceField race_field(const world::WorldModel& wm, RunProfiles& profiles) {
   f.players.push_back(me);
   for (const auto& t : wm.teammates()) {
     if (t.age > kMaxMateAge) continue;
-    RacePlayer p = race_player(wm, profiles, g.player_type(g.our_type_id(t.unum)), t.pos, t.vel, fresh_body(t));
+    RacePlayer p = race_player(wm, profiles, g.player_type(g.our_type_id(t.unum)), t.pos, t.vel, mate_race_body(t));
     p.uncertainty = std::min(kMaxMateUncertainty, t.pos_sigma);
     p.teammate = true;
     p.goalie = t.goalie;
@@ -87,7 +94,7 @@ RaceField race_field(const world::WorldModel& wm, RunProfiles& profiles) {
 }
 
 std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Situation& s, RunProfiles& profiles,
-                                           bool set_play, const ChainOptions& opt_in) {
+                                           bool set_play, const ChainOptions& opt_in, int held_cycles) {
   if (!wm.ball_kickable()) return std::nullopt;
   const auto& g = wm.game();
   const RaceField field = race_field(wm, profiles);
@@ -99,6 +106,7 @@ std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Si
   root.kick_accel = physics::max_kick_accel(g.server(), g.self_type(), self_state(wm), root.ball);
   root.can_dribble = root.can_hold = !set_play;
   root.offside_x = s.offside_line_x;
+  root.held_cycles = held_cycles;
   ChainOptions opt = opt_in;
   if (set_play) opt.first.dribbles = opt.first.hold = false;
   OnBallChoice c;

@@ -33,12 +33,19 @@ struct OnBallChoice {
   std::string summary;  // for the event log
 };
 
+// A teammate's body for the race: seen within 2 cycles, else the way he runs when he runs at
+// 0.4 m a cycle or more (players dash forwards), else unknown. Without it the race gave a
+// teammate running away at full speed one turn, when at his speed a turn gets only 30 degrees
+// round: a leading pass in front of our no. 10, running back towards the passer, was judged his
+// at 0.96 and was lost.
+std::optional<double> mate_race_body(const world::PlayerState& p);
+
 // The race field as the world model sees it (self first); `profiles` must outlive it. Who is
 // offside is worked out per holder by generate_actions.
 RaceField race_field(const world::WorldModel& wm, RunProfiles& profiles);
 
 // The decision with the ball kickable. `set_play`: a restart's taker (no dribble, no hold).
 std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Situation& s, RunProfiles& profiles,
-                                           bool set_play, const ChainOptions& opt = {});
+                                           bool set_play, const ChainOptions& opt = {}, int held_cycles = 0);
 
 }  // namespace parallax::tactics

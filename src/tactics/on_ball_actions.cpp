@@ -25,6 +25,12 @@ constexpr int kMateMinStep = 2;
 constexpr double kDribbleLead = 0.4;     // the dribbled ball ends this far ahead of us
 constexpr double kTackleExtra = 0.5;     // a dribble must also stay out of tackle range
 constexpr double kHoldCost = 2.0;        // what holding the ball a cycle gives away
+// ... and more for every cycle already held: unpressed, holding beat every pass and dribble,
+// and our holders stood with the ball for up to 70 cycles (holding was a third of our on-ball
+// choices, half of them unpressed) while their team closed every lane; then, pressed, held on
+// at chance 0 (18 a match, 27 % kept).
+constexpr double kHoldCostPerHeldCycle = 1.0;
+constexpr double kMaxHoldCost = 15.0;
 constexpr double kGoalHalfWidth = 7.5;   // half the goal's width (7.01) and a ball's noise beyond
 
 bool in_pitch(const Vec2& p, double margin) {
@@ -272,7 +278,8 @@ OnBallAction evaluate_hold(const RaceField& field, const HolderState& state) {
   a.chance = margin_probability(r.opp >= 0 ? r.opp_cycle - 2 : kSafeMargin);
   a.lost_at = state.ball;
   // Holding wins nothing while they close in: worth a little less than the ball where it is.
-  a.success_value = FieldValue::ours(state.ball) - kHoldCost;
+  a.success_value =
+      FieldValue::ours(state.ball) - std::min(kMaxHoldCost, kHoldCost + kHoldCostPerHeldCycle * state.held_cycles);
   a.failure_value = loss_value(state.ball, false);
   a.value = a.chance * a.success_value + (1.0 - a.chance) * a.failure_value;
   return a;

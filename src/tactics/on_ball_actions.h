@@ -26,6 +26,7 @@ struct HolderState {
   int elapsed = 0;            // cycles since the decision (a chain's later steps)
   bool can_dribble = true;    // false for a restart's taker (a dash and then a touch is a fault)
   bool can_hold = true;
+  int held_cycles = 0;        // cycles he has held the ball in a row (each makes holding dearer)
   double offside_x = 52.5;    // teammates beyond this may not receive a forward ball
 };
 

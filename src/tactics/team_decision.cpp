@@ -194,9 +194,16 @@ std::optional<rcss::Command> TeamDecision::on_ball(const world::WorldModel& wm, 
     pass_receiver_ = k.receiver;
     return c;
   }
-  if (auto c = decide_on_ball(wm, situation_, run_profiles_, set_play)) {
+  if (auto c = decide_on_ball(wm, situation_, run_profiles_, set_play, {}, held_cycles_)) {
     events_.push_back(c->summary);
     const OnBallAction& a = c->search.chain.front();
+    // Holds in a row (a cycle between them, when the ball was not kickable, still counts).
+    if (a.kind == OnBallKind::kHold) {
+      held_cycles_ = now - last_hold_cycle_ <= 2 ? held_cycles_ + 1 : 1;
+      last_hold_cycle_ = now;
+    } else {
+      held_cycles_ = 0;
+    }
     if (a.kind == OnBallKind::kPass || a.kind == OnBallKind::kThrough) last_pass_cycle_ = now;
     if (c->kicks > 1) k = KickIntent{{a.target, a.speed, now, 1, std::min(c->kicks, kMaxKicks)}, c->receiver_unum};
     pass_receiver_ = c->receiver_unum;

@@ -81,6 +81,8 @@ class TeamDecision {
   long last_pass_cycle_ = -1000;  // when we last played a pass
   Vec2 support_spot_ = Vec2::Zero();  // the support spot last chosen (support.h), and when
   long support_cycle_ = -1000;
+  int held_cycles_ = 0;         // our holds of the ball in a row, and the last one's cycle
+  long last_hold_cycle_ = -1000;
   // The teammate who has just passed (0: none) and when we saw it: he is left out of who goes
   // for the ball while his pass travels, as he leaves it himself.
   int passer_unum_ = 0;

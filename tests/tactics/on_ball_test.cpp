@@ -8,6 +8,7 @@
 #include "tactics/ball_race.h"
 #include "tactics/chain_search.h"
 #include "tactics/field_value.h"
+#include "tactics/on_ball.h"
 #include "tactics/on_ball_actions.h"
 #include "support/race_scene.h"
 
@@ -239,6 +240,48 @@ TEST(OnBall, AnOpponentArrivingAfterTheDribbleOnlyPressesIt) {
   ASSERT_GT(r.opp_cycle, d.cycles);
   EXPECT_NEAR(d.chance, margin_probability(r.opp_cycle - d.cycles + 1.0), 1e-9);
   EXPECT_GT(d.chance, 0.9);
+}
+
+TEST(OnBall, ATeammateRunningAwayIsRacedFacingHisRun) {
+  // Body unseen for 5 cycles: running at 1 m a cycle he is taken to face his run; standing, or
+  // seen lately, as before.
+  world::PlayerState p;
+  p.vel = Vec2(0.0, -1.0);
+  p.body = 90.0;
+  p.body_age = 5;
+  ASSERT_TRUE(mate_race_body(p).has_value());
+  EXPECT_NEAR(*mate_race_body(p), -90.0, 1e-9);
+  p.body_age = 1;
+  EXPECT_NEAR(*mate_race_body(p), 90.0, 1e-9);
+  p.body_age = 5;
+  p.vel = Vec2(0.1, 0.0);
+  EXPECT_FALSE(mate_race_body(p).has_value());
+  // A pass across his run: with his body unknown the race gives him one turn; facing his run at
+  // full speed a turn gets him only 30 degrees round, and he gets the ball later.
+  Scene s(Vec2(0, 0));
+  const int m = s.mate(Vec2(2, 10), 9);
+  s.field.players[static_cast<std::size_t>(m)].vel = Vec2(0.0, -1.0);
+  s.opp(Vec2(17, 15), 4);
+  const Vec2 lead(8.0, 12.0);
+  const OnBallAction unknown = evaluate_kick(s.field, s.root, OnBallKind::kPass, lead, 2.0, m);
+  s.field.players[static_cast<std::size_t>(m)].body = -90.0;
+  const OnBallAction facing = evaluate_kick(s.field, s.root, OnBallKind::kPass, lead, 2.0, m);
+  EXPECT_EQ(unknown.next_holder, m);
+  EXPECT_GT(facing.cycles, unknown.cycles);
+}
+
+TEST(OnBall, HoldingGetsDearerTheLongerTheBallIsHeld) {
+  // Each cycle already held costs a metre more, up to 15: the same hold, held 0, 5 and 40 cycles.
+  Scene s(Vec2(0, 0));
+  s.opp(Vec2(6, 3), 5);
+  const OnBallAction fresh = evaluate_hold(s.field, s.root);
+  s.root.held_cycles = 5;
+  const OnBallAction held = evaluate_hold(s.field, s.root);
+  s.root.held_cycles = 40;
+  const OnBallAction long_held = evaluate_hold(s.field, s.root);
+  EXPECT_NEAR(fresh.success_value - held.success_value, 5.0, 1e-9);
+  EXPECT_NEAR(fresh.success_value - long_held.success_value, 13.0, 1e-9);
+  EXPECT_NEAR(held.chance, fresh.chance, 1e-12);
 }
 
 TEST(OnBall, OffsideTeammatesAreNotPassedTo) {
