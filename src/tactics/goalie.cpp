@@ -83,31 +83,44 @@ rcss::Command goalie_move(const world::WorldModel& wm, const Vec2& target, doubl
 
 }  // namespace
 
-Kicker ball_toucher(const world::WorldModel& wm) {
-  const auto& g = wm.game();
-  const Vec2 ball = wm.ball().pos;
-  const double reach = g.self_type().kickable_area(g.server()) + 0.2;
-  // Ourselves we know from our own commands (the caller records our kicks), not from being near.
-  Kicker who = Kicker::kNone;
-  double best = reach;
+Kicker ball_toucher_of(const Vec2& ball, const Vec2& ball_vel, double reach, const std::vector<NearBall>& mates,
+                       const std::vector<NearBall>& opps) {
   // Teammates known up to 5 cycles ago (back passes from teammates he had not looked at for a
   // few cycles were caught in measured matches): better a catch missed than a back pass, which
   // gives them an indirect free kick in our area.
-  for (const auto& t : wm.teammates())
+  const NearBall* mate = nullptr;
+  double best = reach;
+  for (const auto& t : mates)
     if (t.age <= 5 && geom::dist(t.pos, ball) < best) {
       best = geom::dist(t.pos, ball);
-      who = Kicker::kTeammate;
+      mate = &t;
     }
-  const Kicker mate = who;
-  for (const auto& o : wm.opponents())
+  const NearBall* opp = nullptr;
+  for (const auto& o : opps)
     if (o.age <= 1 && geom::dist(o.pos, ball) < best + 0.3) {  // an opponent close too: his
       best = geom::dist(o.pos, ball);                           // touch makes a catch legal
-      who = Kicker::kOpponent;
+      opp = &o;
     }
-  // Both at the ball: the server forgets both kickers (a back pass was called in a match when the
-  // goalie, taking it for the opponent's touch, kicked the ball and then caught it).
-  if (who == Kicker::kOpponent && mate == Kicker::kTeammate) who = Kicker::kBoth;
-  return who;
+  if (!opp) return mate ? Kicker::kTeammate : Kicker::kNone;
+  if (!mate) return Kicker::kOpponent;
+  // Both at the ball. The server forgets both kickers only when both touch it in the same cycle
+  // (CatchRef: its touched flags are cleared every cycle); a back pass was called in a match
+  // when the goalie, taking it for the opponent's touch, kicked the ball and then caught it.
+  const bool mate_touched = (mate->tackling || mate->kicking) && just_kicked_by(mate->pos, ball, ball_vel);
+  const bool opp_kicked = opp->kicking && opp->age == 0;
+  if (mate_touched && !opp_kicked) return Kicker::kTeammate;
+  if (opp_kicked && !mate_touched) return Kicker::kOpponent;
+  return Kicker::kBoth;
+}
+
+Kicker ball_toucher(const world::WorldModel& wm) {
+  const auto& g = wm.game();
+  // Ourselves we know from our own commands (the caller records our kicks), not from being near.
+  auto near = [](const world::PlayerState& p) { return NearBall{p.pos, p.age, p.kicking, p.tackling}; };
+  std::vector<NearBall> mates, opps;
+  for (const auto& t : wm.teammates()) mates.push_back(near(t));
+  for (const auto& o : wm.opponents()) opps.push_back(near(o));
+  return ball_toucher_of(wm.ball().pos, wm.ball().vel, g.self_type().kickable_area(g.server()) + 0.2, mates, opps);
 }
 
 std::optional<Vec2> free_receiver(const Vec2& from, const std::vector<Vec2>& teammates,

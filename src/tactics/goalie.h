@@ -36,6 +36,22 @@ struct GoalieMemory {
 // rule needs to know whether a teammate kicked it to the goalie.
 Kicker ball_toucher(const world::WorldModel& wm);
 
+// A player near the ball as the goalie knows him: cycles since seen, and the see's flags.
+struct NearBall {
+  Vec2 pos = Vec2::Zero();
+  int age = 0;
+  bool kicking = false, tackling = false;
+};
+// ball_toucher's rule on plain values: the nearest teammate (seen within 5 cycles) within
+// `reach` of the ball, and an opponent (seen within a cycle) within reach + 0.3 and nearer than
+// that teammate + 0.3. One of them alone is the toucher. Both at the ball: the teammate when he
+// is seen tackling (or kicking) and the ball leaves him (just_kicked_by) while the opponent is not
+// seen kicking; the opponent when only he is seen kicking; otherwise kBoth. In 30 matches 16 of
+// 22 back passes called on us were our goalie catching a ball our defender had just tackled off
+// a HELIOS attacker: both at the ball, it had been kBoth (a legal catch).
+Kicker ball_toucher_of(const Vec2& ball, const Vec2& ball_vel, double reach, const std::vector<NearBall>& mates,
+                       const std::vector<NearBall>& opps);
+
 // The goalie's own race to a ball on `path` with his catch reach (the intercept table races
 // everyone, him too, with the kickable area): the first cycle he can be within the catch radius
 // of probability kMinCatchProbability (0.7), when a catch is legal where the ball is then (`cs`

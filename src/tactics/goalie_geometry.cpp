@@ -10,6 +10,12 @@
 
 namespace parallax::tactics {
 
+bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel) {
+  constexpr double kKickerRadius = 2.5, kKickerBallSpeed = 0.8;
+  const Vec2 away = ball - player;
+  return away.norm() < kKickerRadius && ball_vel.norm() > kKickerBallSpeed && ball_vel.dot(away) > 0.0;
+}
+
 using geom::kDeg2Rad;
 using geom::kRad2Deg;
 using physics::PlayerCommand;

@@ -190,6 +190,11 @@ std::optional<GoalieSave> plan_save(const rcss::ServerParams& sp, const rcss::Pl
 // follows (his kick then has no opponent's before it).
 enum class Kicker { kNone, kOpponent, kTeammate, kSelf, kBoth };
 
+// True when a player at `player` has just kicked the ball (at `ball`, moving at `ball_vel`):
+// it is close to him (2.5 m) and moving away from him faster than 0.8 m a cycle. A pass is not
+// the passer's to chase (he would be the fastest to a slow pass he has just played).
+bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel);
+
 struct CatchSituation {
   bool play_on = false;
   Vec2 ball = Vec2::Zero();

@@ -39,10 +39,6 @@ constexpr double kTakerKeepAway = 2.5;
 // Half the view cone we count on when judging what the neck can bring into view: the v18
 // normal view is 120 degrees wide (player.cpp, change_view), less a margin.
 constexpr double kViewHalfSafe = 45.0;
-// A teammate this close to a ball moving away from him faster than this has just kicked it: a
-// pass is not his to chase (he would be the fastest to a slow pass he has just played).
-constexpr double kKickerRadius = 2.5;
-constexpr double kKickerBallSpeed = 0.8;
 // The goalie narrows his view with the ball this close to our goal.
 constexpr double kGoalieNarrowDistance = 35.0;
 // Cycles of head start the announced receiver of a pass gets in who goes for the ball.
@@ -110,11 +106,6 @@ void TeamDecision::remember_passer(const world::WorldModel& wm) {
       passer_cycle_ = now;
     }
   }
-}
-
-bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel) {
-  const Vec2 away = ball - player;
-  return away.norm() < kKickerRadius && ball_vel.norm() > kKickerBallSpeed && ball_vel.dot(away) > 0.0;
 }
 
 std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) {

@@ -20,9 +20,6 @@ namespace parallax::tactics {
 
 using geom::Vec2;
 
-// True when a player at `player` has just kicked the ball (at `ball`, moving at `ball_vel`):
-// it is close to him and moving away from him.
-bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel);
 
 class TeamDecision {
  public:

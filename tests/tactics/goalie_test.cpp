@@ -143,3 +143,34 @@ TEST(GoalieThrow, OnlyARealFreeTeammateGetsTheThrow) {
 
 }  // namespace
 }  // namespace parallax::tactics
+
+namespace parallax::tactics {
+namespace {
+
+TEST(BallToucher, OurTackleOffTheirAttackerIsOurKick) {
+  // A HELIOS attacker and our defender at the ball: the defender seen tackling with the ball
+  // leaving him is the last kicker (a catch now is a back pass: 16 of 22 called on us); the
+  // attacker seen kicking it, with our man not tackling, is; nothing seen either way is both.
+  const Vec2 ball(-46.0, -14.0);
+  const Vec2 away(-1.2, 1.2);  // towards our goal, away from both
+  NearBall defender{Vec2(-45.5, -14.6), 0, false, true};
+  NearBall attacker{Vec2(-45.3, -14.2), 0, false, false};
+  const double reach = 1.3;
+  EXPECT_EQ(ball_toucher_of(ball, away, reach, {defender}, {attacker}), Kicker::kTeammate);
+  attacker.kicking = true;
+  EXPECT_EQ(ball_toucher_of(ball, away, reach, {defender}, {attacker}), Kicker::kBoth);
+  defender.tackling = false;
+  EXPECT_EQ(ball_toucher_of(ball, away, reach, {defender}, {attacker}), Kicker::kOpponent);
+  attacker.kicking = false;
+  EXPECT_EQ(ball_toucher_of(ball, away, reach, {defender}, {attacker}), Kicker::kBoth);
+  // A tackler the ball is not leaving (frozen beside a dribble) did not just touch it.
+  defender.tackling = true;
+  EXPECT_EQ(ball_toucher_of(ball, Vec2(0.2, 0.0), reach, {defender}, {attacker}), Kicker::kBoth);
+  // Alone at the ball, either is the toucher; nobody near, nobody.
+  EXPECT_EQ(ball_toucher_of(ball, away, reach, {defender}, {}), Kicker::kTeammate);
+  EXPECT_EQ(ball_toucher_of(ball, away, reach, {}, {attacker}), Kicker::kOpponent);
+  EXPECT_EQ(ball_toucher_of(Vec2(-30.0, 0.0), away, reach, {defender}, {attacker}), Kicker::kNone);
+}
+
+}  // namespace
+}  // namespace parallax::tactics
