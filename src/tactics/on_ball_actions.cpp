@@ -26,8 +26,8 @@ constexpr double kDribbleLead = 0.4;     // the dribbled ball ends this far ahea
 constexpr double kTackleExtra = 0.5;     // a dribble must also stay out of tackle range
 constexpr double kHoldCost = 2.0;        // what holding the ball a cycle gives away
 // ... and more for every cycle already held: unpressed, holding beat every pass and dribble,
-// and our holders stood with the ball for up to 70 cycles (holding was a third of our on-ball
-// choices, half of them unpressed) while their team closed every lane; then, pressed, held on
+// and our holders stood with the ball for up to 70 cycles (holding was nearly half of our on-ball
+// choices, half of those unpressed) while their team closed every lane; then, pressed, held on
 // at chance 0 (18 a match, 27 % kept).
 constexpr double kHoldCostPerHeldCycle = 1.0;
 constexpr double kMaxHoldCost = 15.0;
