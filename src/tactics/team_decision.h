@@ -20,7 +20,6 @@ namespace parallax::tactics {
 
 using geom::Vec2;
 
-
 class TeamDecision {
  public:
   explicit TeamDecision(FormationSet formations) : formations_(std::move(formations)) {}
