@@ -28,9 +28,6 @@ constexpr double kUrgentGoalDistance = 40.0;
 constexpr int kTakeBallMargin = 1;
 // A presser whose press lookahead is at most this is goal-side of the holder now: he engages.
 constexpr int kEngageCycles = 2;
-// A forward with no task in defence stays within this of the line their defenders hold (the
-// offside line he would have to keep when we win the ball back), not deeper.
-constexpr double kForwardOutlet = 3.0;
 }  // namespace
 
 bool run_hard(const DefenceTarget& t, const Vec2& self) {
@@ -83,12 +80,6 @@ DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2
     const double w = std::clamp((10.0 - ball.x()) / 40.0, 0.0, 0.5);
     t.pos = (1.0 - w) * home + w * screen;
     t.pos.x() = std::max(t.pos.x(), s.defence_line_x + 2.0);
-  }
-  if (role == Role::kForward) {
-    // An outlet for the ball we win back: a clearance or a long pass has someone to reach at
-    // their line. Drawn back to his spot, our forwards had stood 12-13 m behind that line when we
-    // had the ball in midfield again (10 matches), running it down at 0.15 m a cycle.
-    t.pos.x() = std::max(t.pos.x(), s.offside_line_x - kForwardOutlet);
   }
   t.pos = keep_out_of_goal_area(t.pos, home);
   return t;

@@ -183,21 +183,6 @@ TEST(DefenceTarget, EachTaskItsPlace) {
   EXPECT_DOUBLE_EQ(line.pos.x(), -38.0);
 }
 
-TEST(DefenceTarget, AForwardWithoutATaskWaitsNearTheirLine) {
-  // They attack in our half with their line at x = 2: a forward whose spot is at -9 waits 3 m
-  // behind their line, an outlet for a cleared ball; one whose spot is beyond that keeps it.
-  const Vec2 holder(-30.0, 10.0);
-  Situation s = defending(holder);
-  s.offside_line_x = 2.0;
-  const DefenceTarget low = defence_target(s, 10, Role::kForward, Vec2(-9, 0), holder, 20);
-  EXPECT_EQ(low.task, DefenceTask::kZone);
-  EXPECT_DOUBLE_EQ(low.pos.x(), -1.0);
-  EXPECT_DOUBLE_EQ(low.pos.y(), 0.0);
-  EXPECT_DOUBLE_EQ(defence_target(s, 10, Role::kForward, Vec2(5, 0), holder, 20).pos.x(), 5.0);
-  // A midfielder with no task is not pulled up.
-  EXPECT_LT(defence_target(s, 8, Role::kMidfielder, Vec2(-25, 10), holder, 20).pos.x(), -10.0);
-}
-
 TEST(DefenceTarget, OnlyThePressAndRealRunsGoAtFullEffort) {
   DefenceTarget t;
   t.task = DefenceTask::kMark;
