@@ -4,7 +4,7 @@
 //   normal:   each role has a home spot for the ball at the centre and follows the ball's x and
 //             y by its own fractions, within the x range of its role; field players keep out
 //             of the goal area.
-//   defense:  the same 3 m deeper (forwards 2 m), and 15 % closer to the ball's side; defenders
+//   defense:  the same 3 m deeper (forwards 6 m), and 15 % closer to the ball's side; defenders
 //             and midfielders goal-side of the ball (goal_side, 2 m more than in normal).
 //   normal:   also goal-side of the ball (goal_side).
 //   offense:  3 m further up (defenders 2 m), the forwards and the full-backs 8 % wider.
@@ -78,13 +78,6 @@ double goal_side(const RoleRule& r, double x, double ball_x, double extra) {
   return std::min(x, std::max(floor, ball_x - gap));
 }
 
-// How much deeper the forwards stand when they defend. It was 6 m: with the normal follow, the
-// offense shape's 3 m and the support push's 10, a forward ran 19 m between defending and
-// attacking, and in a match our no. 10 switched between the two every 7.5 cycles on average:
-// with one of ours holding the ball in midfield our forwards stood 13 m behind their offside
-// line, closing it at 0.17 m a cycle (10 matches), and no forward ball had anyone to reach.
-constexpr double kForwardDrop = 2.0;
-
 Vec2 spot(Shape s, int unum, const Vec2& ball) {
   const RoleRule& r = kRoles[unum - 1];
   Vec2 p = normal_spot(r, ball);
@@ -93,7 +86,7 @@ Vec2 spot(Shape s, int unum, const Vec2& ball) {
   switch (s) {
     case Shape::kDefense:
     case Shape::kSetPlayTheirs:
-      p.x() -= r.type == Role::kForward ? kForwardDrop : 3.0;
+      p.x() -= r.type == Role::kForward ? 6.0 : 3.0;
       p.y() += 0.15 * (ball.y() - p.y());
       p.x() = goal_side(r, p.x(), ball.x(), 2.0);
       break;

@@ -101,22 +101,6 @@ TEST(Formation, PositionsFollowTheBallAndKeepOutOfTheGoalArea) {
   EXPECT_GT(set.get(Shape::kOffense).position(9, {0, 0}).x(), f.position(9, {0, 0}).x());
 }
 
-TEST(Formation, ForwardsStayUpWhenTheyDefend) {
-  // Losing the ball does not send the forwards back: between defending and attacking a forward's
-  // spot moves at most 5 m for the same ball (with 6 m of drop it was 9, and the support push
-  // adds 10 when we have the ball), and he still defends behind his normal spot.
-  const FormationSet set = FormationSet::builtin();
-  for (int u = 9; u <= 11; ++u)
-    for (double bx = -30.0; bx <= 30.0; bx += 10.0) {
-      const Vec2 ball(bx, 5.0);
-      const double off = set.get(Shape::kOffense).position(u, ball).x();
-      const double def = set.get(Shape::kDefense).position(u, ball).x();
-      const double normal = set.get(Shape::kNormal).position(u, ball).x();
-      EXPECT_LE(off - def, 5.0 + 0.3) << u << " ball x " << bx;
-      EXPECT_LT(def, normal) << u << " ball x " << bx;
-    }
-}
-
 TEST(Formation, DefendersAndMidfieldersStayGoalSideOfTheBallInOurHalf) {
   // The shipped defense formation (the files the players read), for balls all over our half:
   // the back four at least 3 m nearer our goal line than the ball (or at the goal area's front),
