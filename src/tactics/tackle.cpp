@@ -36,4 +36,8 @@ TackleAim aim_tackle(const RaceField& field_in, int tackler, const physics::Play
   return best;
 }
 
+bool deflect_pass(double fail, const Vec2& ball, double ball_speed, bool they_win_ball) {
+  return they_win_ball && fail <= kDeflectMaxFail && ball_speed >= kDeflectMinSpeed && ball.x() < 0.0;
+}
+
 }  // namespace parallax::tactics

@@ -112,21 +112,27 @@ std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) {
   const auto& g = wm.game();
   const auto& sp = g.server();
   if (wm.ball().age > 1 || wm.tackle_frozen()) return std::nullopt;  // frozen: it would be ignored
-  // Only when an opponent contests the ball: otherwise kicking (after an intercept) keeps it.
+  // When an opponent contests the ball; otherwise kicking (after an intercept) keeps it, except
+  // for a pass of theirs going by out of our kickable area (deflect_pass).
   double opp_dist = 1e9;
   for (const auto& o : wm.opponents())
     if (o.age <= 2) opp_dist = std::min(opp_dist, geom::dist(o.pos, wm.ball().pos));
   const double their_reach = sp.player_size + sp.ball_size + 0.8 + 0.3;
-  if (opp_dist > their_reach) return std::nullopt;
   const physics::PlayerState me = self_state(wm);
-  // A won tackle takes the ball off him; a failed one freezes us for tackle_cycles. Matches
-  // showed that tackling often pays: 0.25 won 48 tackles a match, a stricter 0.2 judged at the
-  // worst of the ball's possible positions only 12, and HELIOS entered our area more often.
   const Vec2 b = wm.ball().pos;
   const double fail = physics::tackle_fail_probability(sp, me, b, false);
-  // In our third an opponent on the ball is about to shoot: a riskier tackle is worth it.
-  const double max_fail = b.x() < -17.5 ? 0.4 : 0.3;
-  if (fail > max_fail) return std::nullopt;
+  if (opp_dist > their_reach) {
+    // Nobody at it: only a pass of theirs going by, which the tackle deflects.
+    if (wm.ball_kickable() || !deflect_pass(fail, b, wm.ball().vel.norm(), situation_.they_win_ball))
+      return std::nullopt;
+  } else {
+    // A won tackle takes the ball off him; a failed one freezes us for tackle_cycles. Matches
+    // showed that tackling often pays: 0.25 won 48 tackles a match, a stricter 0.2 judged at the
+    // worst of the ball's possible positions only 12, and HELIOS entered our area more often.
+    // In our third an opponent on the ball is about to shoot: a riskier tackle is worth it.
+    const double max_fail = b.x() < -17.5 ? 0.4 : 0.3;
+    if (fail > max_fail) return std::nullopt;
+  }
   // Aimed like a kick: the direction whose ball the race gives the best outcome.
   physics::BallState ball;
   ball.pos = b;

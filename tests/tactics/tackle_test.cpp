@@ -122,5 +122,51 @@ TEST(Tackle, NotWhileTheLastOneStillFreezesUs) {
   EXPECT_FALSE(tackles(6));
 }
 
+
+TEST(Tackle, DeflectsOnlyTheirPassGoingByInOurHalf) {
+  const Vec2 ours(-45, 3), theirs(10, 3);
+  EXPECT_TRUE(deflect_pass(0.1, ours, 2.0, true));
+  EXPECT_FALSE(deflect_pass(0.1, ours, 2.0, false));             // we get there first: intercept it
+  EXPECT_FALSE(deflect_pass(kDeflectMaxFail + 0.05, ours, 2.0, true));  // too likely to freeze us for nothing
+  EXPECT_FALSE(deflect_pass(0.1, ours, 0.2, true));             // a ball at rest is run at, not tackled
+  EXPECT_FALSE(deflect_pass(0.1, theirs, 2.0, true));           // their half: keep our shape
+}
+
+// A cross flies across our box 1.4 m in front of our defender, out of his kickable area; their
+// forward 6 m on gets it first. He tackles it away. With that forward far off (we get to the ball
+// first) he goes for it instead.
+TEST(Tackle, TacklesTheirCrossGoingByButNotABallWeWin) {
+  const Vec2 me(-44, 0), ball(-42.6, -0.3);  // fail 0.12
+  const Vec2 vel(0.0, 2.2);  // across our box, in front of him
+  auto tackles = [&](const Vec2& forward) {
+    world::WorldModel wm("Parallax");
+    wm.on_message(test::parse("(init l 3 before_kick_off)"));
+    wm.on_message(test::parse("(hear 0 referee play_on)"));
+    TeamDecision decision(FormationSet::builtin());
+    wm.on_message(test::parse(test::sb(1)));
+    // The ball with its distance and direction changes, as the server prints them for an
+    // observer at rest.
+    std::string see = test::add_players(test::make_see(1, me, 0.0, ball), me, 0.0, {{"HELIOS", 9, forward}});
+    const Vec2 r = ball - me;
+    const double d = r.norm();
+    const Vec2 e = r / d;
+    char entry[96];
+    const std::string head = "((b) ";
+    const std::size_t at = see.find(head);
+    const std::size_t end = see.find(')', at + head.size());
+    std::snprintf(entry, sizeof entry, "%s %.2f %.1f", see.substr(at + head.size(), end - at - head.size()).c_str(),
+                  vel.dot(e), (e.x() * vel.y() - e.y() * vel.x()) / d * 180.0 / M_PI);
+    see.replace(at + head.size(), end - at - head.size(), entry);
+    wm.on_message(test::parse(see));
+    EXPECT_FALSE(wm.ball_kickable());
+    EXPECT_GT(wm.ball().vel.norm(), 1.5);
+    for (const auto& c : decision.decide(wm))
+      if (c.kind == rcss::CommandKind::kTackle) return true;
+    return false;
+  };
+  EXPECT_TRUE(tackles(Vec2(-42.5, 7.0)));
+  EXPECT_FALSE(tackles(Vec2(-20.0, 25.0)));
+}
+
 }  // namespace
 }  // namespace parallax::tactics
