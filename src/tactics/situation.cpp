@@ -71,11 +71,6 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
 
 bool wide_near_goal(const Vec2& p) { return p.x() < -32.5 && std::fabs(p.y()) > 12.0; }
 
-std::optional<Vec2> cut_back_zone(const Vec2& holder) {
-  if (!wide_near_goal(holder)) return std::nullopt;
-  return Vec2(kCutBackX, 0.2 * holder.y());
-}
-
 PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles,
                      const PressPlan& previous, const Vec2& run, const std::vector<int>& box_keepers) {
   const bool keep_box = wide_near_goal(holder);
@@ -219,14 +214,6 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
     m.unum = o.unum;
     m.goalie = o.goalie;
     opps.push_back(m);
-  }
-  if (s.holder) {
-    if (const auto zone = cut_back_zone(*s.holder)) {
-      MarkOpponent m;
-      m.pos = *zone;
-      m.unum = kCutBackUnum;
-      opps.push_back(m);
-    }
   }
   MarkingOptions mo;
   mo.max_age = kMaxMarkAge;

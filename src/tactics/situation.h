@@ -85,15 +85,6 @@ PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& 
 // the corner, pressing or covering, nobody was left at the far post or the penalty spot).
 bool wide_near_goal(const Vec2& p);
 
-// Where a cut-back from a holder out wide near our goal goes: the space in front of our goal,
-// kCutBackX, a little towards the ball's side. nullopt when the holder is not out wide near our
-// goal. The marking assignment takes this spot as one more threat (kCutBackUnum), so one of our
-// markers guards the space the runners arrive in (h3: 49 of 115 goals came after a pass from
-// out wide near our goal line, mostly to a runner reaching the penalty spot after the pass).
-std::optional<Vec2> cut_back_zone(const Vec2& holder);
-constexpr double kCutBackX = -43.5;
-constexpr int kCutBackUnum = 100;
-
 // The assignment for this cycle from the world model's picture.
 const Assignment* my_mark(const Situation& s, int unum);
 

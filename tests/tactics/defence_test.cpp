@@ -76,35 +76,6 @@ TEST(PressPlan, WithTheHolderOutWideNearOurGoalTheCentreBacksKeepTheBox) {
   EXPECT_EQ(last.cover, 3);
 }
 
-TEST(CutBackZone, OneMarkerGuardsTheSpaceInFrontOfGoalWhenTheHolderIsOutWide) {
-  EXPECT_FALSE(cut_back_zone(Vec2(-40.0, 5.0)));   // in front of goal: no cut-back to guard
-  EXPECT_FALSE(cut_back_zone(Vec2(-20.0, 25.0)));  // far out
-  const auto zone = cut_back_zone(Vec2(-50.0, -20.0));
-  ASSERT_TRUE(zone);
-  EXPECT_DOUBLE_EQ(zone->x(), kCutBackX);
-  EXPECT_LT(zone->y(), 0.0);   // a little towards the ball's side
-  EXPECT_GT(zone->y(), -7.0);  // within the goal's width
-  // As one more threat in the assignment: with an attacker at the far post and two markers
-  // near, one marks him and the other takes the zone instead of staying in his zone.
-  const Vec2 ball(-50.0, -20.0);
-  MarkOpponent far_post;
-  far_post.pos = Vec2(-46.0, 6.0);
-  far_post.unum = 9;
-  MarkOpponent space;
-  space.pos = *zone;
-  space.unum = kCutBackUnum;
-  const std::vector<Marker> markers{{2, Vec2(-42.0, -8.0), Vec2(-44.0, -6.0)}, {3, Vec2(-43.0, 4.0), Vec2(-44.0, 4.0)}};
-  const auto marks = assign_marks(markers, {far_post, space}, ball, -1, {Vec2(-50.0, 0.0)});
-  ASSERT_EQ(marks.size(), 2u);
-  bool zone_taken = false, nine_taken = false;
-  for (const auto& a : marks) {
-    zone_taken = zone_taken || a.opponent_unum == kCutBackUnum;
-    nine_taken = nine_taken || a.opponent_unum == 9;
-  }
-  EXPECT_TRUE(zone_taken);
-  EXPECT_TRUE(nine_taken);
-}
-
 TEST(PressPlan, AMovingHolderIsMetOnHisOwnRun) {
   // A winger running down the touch line (0.8 m a cycle along -x at y = -25), not at our goal.
   const Vec2 holder(-20.0, -25.0), run(-0.8, 0.0);
