@@ -133,7 +133,12 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
     if (res[i].cycles >= 0 && (s.our_cycles < 0 || res[i].cycles < s.our_cycles)) s.our_cycles = res[i].cycles;
   }
   s.their_cycles = s.table.opponent_cycles();
-  s.they_win_ball = s.their_cycles >= 0 && (s.our_cycles < 0 || s.their_cycles < s.our_cycles);
+  // A tie (one of ours and one of theirs both at the ball, or arriving together) is theirs: our
+  // fastest goes for the ball anyway, and the others defend. Given to us, it had sent the rest
+  // of the team to their support spots whenever our presser reached a holder at our byline
+  // (s1, match 1, cycle 566: four of seven such pictures had "we win", and their forward scored
+  // unmarked from the cross).
+  s.they_win_ball = s.their_cycles >= 0 && (s.our_cycles < 0 || s.their_cycles <= s.our_cycles);
 
   const Vec2 ball = wm.ball().pos;
   s.shape = shape_for(g.play_mode(), g.side(), ball, s.our_cycles, s.their_cycles);

@@ -22,7 +22,7 @@ struct Situation {
 
   int our_cycles = -1;    // fastest of our field players (the goalie aside) to the ball
   int their_cycles = -1;  // fastest opponent
-  bool they_win_ball = false;  // an opponent gets the ball before any of our field players
+  bool they_win_ball = false;  // an opponent gets the ball no later than any of our field players
 
   // The opponent who has or wins the ball, where he gets it, and where we press and cover him.
   std::optional<Vec2> holder;
