@@ -15,6 +15,8 @@ constexpr int kGoalieUnum = 1;
 constexpr double kPressDistance = 1.0;  // the presser stands this far from the ball, goal-side
 constexpr double kCoverDistance = 6.0;  // the cover this far behind it
 constexpr int kMaxMarkAge = 30;
+// With the ball behind this x the forwards mark too.
+constexpr double kForwardsMarkX = -15.0;
 // Cycles of lookahead last cycle's presser and cover are given to keep their tasks.
 constexpr int kPressKeepCycles = 2;
 constexpr double kDribbleSpeed = 0.7;   // m per cycle of an opponent dribbling at our goal
@@ -192,14 +194,16 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
     s.cover_point = plan.cover_point;
   }
 
-  // Marking: defenders and midfielders who neither press nor cover. Not the forwards: marking
-  // with the ball in our third, they had stood 12-16 m (median) from the men they marked (a6,
-  // three matches), chasing them back, and were not there for the ball we won back.
+  // Marking: defenders and midfielders who neither press nor cover; with the ball in our part of
+  // the pitch the forwards too (they take the opponents near their zone, so the defenders are
+  // not drawn out of the box).
   std::vector<Marker> markers;
   std::vector<Vec2> others;
+  const bool forwards_mark = ball.x() < kForwardsMarkX;
   for (int u = 1; u <= 11; ++u) {
     const Role role = formations.role(u);
-    const bool marks = (role == Role::kDefender || role == Role::kMidfielder) && u != s.presser && u != s.cover;
+    const bool marks = (role == Role::kDefender || role == Role::kMidfielder || (forwards_mark && role == Role::kForward)) &&
+                       u != s.presser && u != s.cover;
     if (marks)
       markers.push_back({u, all_ours[static_cast<std::size_t>(u - 1)], formation.position(u, ball)});
     else

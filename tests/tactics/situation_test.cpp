@@ -62,29 +62,5 @@ TEST(Situation, ABallBothSidesCanKickIsTheirs) {
   EXPECT_EQ(mine->opponent_unum, 10);
 }
 
-// The ball deep in our half and more of them in front of us than we have markers: the forwards
-// still do not mark (they stay up, outlets for the ball we win back).
-TEST(Situation, TheForwardsDoNotMark) {
-  const Vec2 me(-40, 0), ball(-48, -20);
-  world::WorldModel wm("Parallax");
-  wm.on_message(test::parse("(init l 2 before_kick_off)"));
-  wm.on_message(test::parse("(hear 0 referee play_on)"));
-  wm.on_message(test::parse(test::sb(1)));
-  wm.on_message(test::parse(test::add_players(test::make_see(1, me, 0.0, ball, nullptr, false), me, 0.0,
-                                              {{"HELIOS", 2, Vec2(-32, -12)}, {"HELIOS", 3, Vec2(-31, -4)},
-                                               {"HELIOS", 4, Vec2(-31, 4)}, {"HELIOS", 5, Vec2(-32, 12)},
-                                               {"HELIOS", 6, Vec2(-26, -8)}, {"HELIOS", 7, Vec2(-26, 0)},
-                                               {"HELIOS", 8, Vec2(-26, 8)}, {"HELIOS", 9, Vec2(-20, 0)}})));
-  wm.on_message(test::parse(test::sb(2)));
-  const double head = geom::dir_deg(ball - me);
-  wm.on_message(test::parse(test::add_players(test::make_see(2, me, head, ball), me, head,
-                                              {{"HELIOS", 11, ball + Vec2(0.6, 0.0)}})));
-  const Situation s = build_situation(wm, FormationSet::builtin());
-  ASSERT_TRUE(s.they_win_ball);
-  EXPECT_GE(s.marks.size(), 5u);
-  for (const auto& a : s.marks)
-    EXPECT_NE(FormationSet::builtin().role(a.marker_unum), Role::kForward) << "no. " << a.marker_unum;
-}
-
 }  // namespace
 }  // namespace parallax::tactics
