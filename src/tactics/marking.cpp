@@ -131,7 +131,21 @@ double danger(const MarkOpponent& opp, const Vec2& ball, const std::vector<Vec2>
   return g * (0.5 + 0.5 * c) * (0.55 + 0.2 * f + 0.25 * p);
 }
 
-Vec2 mark_spot(const MarkOpponent& opp, const Vec2& ball, const MarkingOptions& opt) {
+Vec2 run_ahead(const MarkOpponent& opp, const MarkingOptions& opt) {
+  const Vec2 step = opp.vel / opt.player_decay;  // his displacement a cycle while he keeps running
+  const Vec2 to_goal = kOurGoal - opp.pos;
+  const double n = to_goal.norm();
+  if (n < 1e-6 || step.dot(to_goal) / n < opt.min_run_speed) return opp.pos;
+  Vec2 p = opp.pos + step * opt.run_lead;
+  p.x() = std::clamp(p.x(), kGoalLineX, -kGoalLineX);
+  p.y() = std::clamp(p.y(), -34.0, 34.0);
+  return p;
+}
+
+Vec2 mark_spot(const MarkOpponent& opp_now, const Vec2& ball, const MarkingOptions& opt) {
+  // A runner is marked where he is going.
+  MarkOpponent opp = opp_now;
+  opp.pos = run_ahead(opp_now, opt);
   const Vec2 to_goal = kOurGoal - opp.pos;
   const double goal_dist = to_goal.norm();
   const Vec2 to_ball = ball - opp.pos;

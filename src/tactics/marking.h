@@ -56,6 +56,12 @@ struct MarkingOptions {
   double far_mark = 2.5;     // ... and far from it
   double lane_mark = 3.0;    // lane mark this far from him towards the ball (at most 0.4 of it)
   double ball_lean = 1.0;    // in shooting range: weight of the ball's direction in the mark's side
+  // run_ahead(): an opponent running at our goal at min_run_speed or more (m a cycle towards it)
+  // is marked where he will be run_lead cycles on. His velocity is the world model's, after the
+  // cycle's decay (player_decay), as the server reports it.
+  double run_lead = 5.0;
+  double min_run_speed = 0.3;
+  double player_decay = 0.4;
 };
 
 // How dangerous `opp` is, in [0, 1]:
@@ -70,7 +76,7 @@ struct MarkingOptions {
 double danger(const MarkOpponent& opp, const Vec2& ball, const std::vector<Vec2>& our_players,
               const MarkingOptions& opt = {});
 
-// Where to mark `opp`. Goal side: on the line from him to our goal centre, near_mark..far_mark
+// Where to mark `opp`, taken at run_ahead(opp). Goal side: on the line from him to our goal centre, near_mark..far_mark
 // from him (nearer the closer he is to goal). Within shoot_dist of our goal with the ball within
 // pass_range of him, the direction leans towards the ball (goal direction + ball_lean x ball
 // direction, both unit): a cut-back from the byline to him crosses that spot, while goal-side
@@ -79,6 +85,12 @@ double danger(const MarkOpponent& opp, const Vec2& ball, const std::vector<Vec2>
 // min(lane_mark, 0.4 L) from him (closer to him than to the ball). Kept on the pitch and out of
 // our goal area (keep_out_of_goal_area, from him).
 Vec2 mark_spot(const MarkOpponent& opp, const Vec2& ball, const MarkingOptions& opt = {});
+
+// Where `opp` will be run_lead cycles on if he runs at our goal (opt.min_run_speed or more
+// towards it), on the pitch; else where he is. Runners from midfield scored unmarked: their
+// markers, sent to a spot beside where they were, trailed them into our box (a6: 34 % of marking
+// cycles 8 m or more from the man marked).
+Vec2 run_ahead(const MarkOpponent& opp, const MarkingOptions& opt = {});
 
 // For each row of `cost` (all rows the same length), its column in a one-to-one assignment of
 // minimal total cost, or -1 (more rows than columns, or a non-finite entry). The Hungarian

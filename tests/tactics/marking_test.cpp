@@ -288,6 +288,30 @@ TEST(MarkingSpot, PassLaneWhenTheBallIsNearAndHeCannotShoot) {
   EXPECT_LT(geom::dist(s, pos), geom::dist(s, ball));
 }
 
+TEST(MarkingSpot, ARunnerIsMarkedWhereHeIsGoing) {
+  // 0.25 m a cycle after decay towards our goal: about 0.6 m a cycle of running.
+  MarkOpponent runner = opp(10, -32, -12);
+  runner.vel = Vec2(-0.22, 0.1);
+  const Vec2 ahead = run_ahead(runner);
+  EXPECT_NEAR(ahead.x(), -32 - 0.22 / 0.4 * 5.0, 1e-9);
+  EXPECT_NEAR(ahead.y(), -12 + 0.1 / 0.4 * 5.0, 1e-9);
+  const Vec2 ball(-48, 20);
+  const Vec2 standing = mark_spot(opp(10, -32, -12), ball);
+  const Vec2 running = mark_spot(runner, ball);
+  EXPECT_LT(running.x(), standing.x() - 2.0);  // nearer our goal, ahead of his run
+  // Jogging sideways or away from our goal: marked where he is.
+  MarkOpponent across = opp(10, -32, -12);
+  across.vel = Vec2(0.0, -0.25);
+  EXPECT_EQ(run_ahead(across), across.pos);
+  MarkOpponent away = opp(10, -32, -12);
+  away.vel = Vec2(0.3, 0.0);
+  EXPECT_EQ(run_ahead(away), away.pos);
+  // Never off the pitch.
+  MarkOpponent deep = opp(10, -50, -10);
+  deep.vel = Vec2(-0.4, 0.1);  // 5 cycles on he would be behind our goal line
+  EXPECT_DOUBLE_EQ(run_ahead(deep).x(), -52.5);
+}
+
 TEST(MarkingSpot, NeverInsideOurGoalArea) {
   for (const Vec2& pos : {Vec2(-46, 2), Vec2(-45.5, -8), Vec2(-49, 0), Vec2(-51, 8.5), Vec2(-46.8, 0)}) {
     for (const Vec2& ball : {Vec2(-30, 0), Vec2(10, 0), Vec2(-40, 20)}) {
