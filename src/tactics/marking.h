@@ -76,14 +76,14 @@ struct MarkingOptions {
 double danger(const MarkOpponent& opp, const Vec2& ball, const std::vector<Vec2>& our_players,
               const MarkingOptions& opt = {});
 
-// Where to mark `opp`, taken at run_ahead(opp). Goal side: on the line from him to our goal centre, near_mark..far_mark
-// from him (nearer the closer he is to goal). Within shoot_dist of our goal with the ball within
-// pass_range of him, the direction leans towards the ball (goal direction + ball_lean x ball
-// direction, both unit): a cut-back from the byline to him crosses that spot, while goal-side
-// alone left the pass to him open. Pass lane instead when the ball is within lane_range of him
-// and he is not within shoot_dist of our goal: on the segment towards the ball,
-// min(lane_mark, 0.4 L) from him (closer to him than to the ball). Kept on the pitch and out of
-// our goal area (keep_out_of_goal_area, from him).
+// Where to mark `opp`, taken at run_ahead(opp). Goal side: on the line from him to our goal
+// centre, near_mark..far_mark from him (nearer the closer he is to goal). Within shoot_dist of
+// our goal with the ball within pass_range of him, the direction leans towards the ball (goal
+// direction + ball_lean x ball direction, both unit): a cut-back from the byline to him crosses
+// that spot, while goal-side alone left the pass to him open. Pass lane instead when the ball is
+// within lane_range of him and he is not within shoot_dist of our goal: on the segment towards
+// the ball, min(lane_mark, 0.4 L) from him (closer to him than to the ball). Kept on the pitch
+// and out of our goal area (keep_out_of_goal_area, from him).
 Vec2 mark_spot(const MarkOpponent& opp, const Vec2& ball, const MarkingOptions& opt = {});
 
 // Where `opp` will be run_lead cycles on if he runs at our goal (opt.min_run_speed or more

@@ -26,8 +26,8 @@ TackleAim aim_tackle(const RaceField& field, int tackler, const physics::PlayerS
 // A pass of theirs going by: the ball out of our kickable area but in front of us within the
 // tackle's reach, with no opponent at it. Tackled (the tackle's kick deflects it) when the tackle
 // is nearly sure (fail at most kDeflectMaxFail), the ball is moving (kDeflectMinSpeed m a cycle
-// or more), it is in our half (x < 0, our frame), and an opponent gets to it before any of our
-// field players. In 200 goals against (a5, a6), 20 of the passes to the scorer went through the
+// or more), it is in our half (x < 0, our frame), and an opponent gets to it no later than any
+// of our field players (Situation::they_win_ball). In 200 goals against (a5, a6), 20 of the passes to the scorer went through the
 // tackle area of one of ours at 0.3 or better (13 at 0.7), and 3 through a kickable area.
 inline constexpr double kDeflectMaxFail = 0.25;
 inline constexpr double kDeflectMinSpeed = 0.5;
