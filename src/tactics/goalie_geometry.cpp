@@ -26,6 +26,10 @@ bool in_our_goal_area(const Vec2& p, double margin) {
   return p.x() < kGoalAreaX + margin && std::fabs(p.y()) < kGoalAreaHalfWidth + margin;
 }
 
+Vec2 clamp_to_pitch(const Vec2& p) {
+  return Vec2(std::clamp(p.x(), kGoalLineX, -kGoalLineX), std::clamp(p.y(), -34.0, 34.0));
+}
+
 Vec2 keep_out_of_goal_area(const Vec2& p, const Vec2& from, double margin) {
   if (!in_our_goal_area(p, margin)) return p;
   const double front = kGoalAreaX + margin;

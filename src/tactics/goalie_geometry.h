@@ -24,6 +24,9 @@ constexpr double kGoalAreaHalfWidth = 9.16;
 constexpr double kPenaltyAreaX = -36.0;       // penalty_area_length 16.5
 constexpr double kPenaltyAreaHalfWidth = 20.16;
 
+// `p` moved onto the pitch (|x| <= 52.5, |y| <= 34).
+Vec2 clamp_to_pitch(const Vec2& p);
+
 // True when `p` is strictly inside our goal area grown by `margin` on its open sides.
 bool in_our_goal_area(const Vec2& p, double margin = 0.0);
 

@@ -136,24 +136,19 @@ Vec2 run_ahead(const MarkOpponent& opp, const MarkingOptions& opt) {
   const Vec2 to_goal = kOurGoal - opp.pos;
   const double n = to_goal.norm();
   if (n < 1e-6 || step.dot(to_goal) / n < opt.min_run_speed) return opp.pos;
-  Vec2 p = opp.pos + step * opt.run_lead;
-  p.x() = std::clamp(p.x(), kGoalLineX, -kGoalLineX);
-  p.y() = std::clamp(p.y(), -34.0, 34.0);
-  return p;
+  return clamp_to_pitch(opp.pos + step * opt.run_lead);
 }
 
-Vec2 mark_spot(const MarkOpponent& opp_now, const Vec2& ball, const MarkingOptions& opt) {
-  // A runner is marked where he is going.
-  MarkOpponent opp = opp_now;
-  opp.pos = run_ahead(opp_now, opt);
-  const Vec2 to_goal = kOurGoal - opp.pos;
+Vec2 mark_spot(const MarkOpponent& opp, const Vec2& ball, const MarkingOptions& opt) {
+  const Vec2 at = run_ahead(opp, opt);  // a runner is marked where he is going
+  const Vec2 to_goal = kOurGoal - at;
   const double goal_dist = to_goal.norm();
-  const Vec2 to_ball = ball - opp.pos;
+  const Vec2 to_ball = ball - at;
   const double ball_dist = to_ball.norm();
   const bool shooting = goal_dist < opt.shoot_dist;
-  Vec2 spot = opp.pos;
+  Vec2 spot = at;
   if (!shooting && ball_dist <= opt.lane_range && ball_dist > 1e-6) {
-    spot = opp.pos + to_ball * (std::min(opt.lane_mark, 0.4 * ball_dist) / ball_dist);
+    spot = at + to_ball * (std::min(opt.lane_mark, 0.4 * ball_dist) / ball_dist);
   } else if (goal_dist > 1e-6) {
     const double k = std::clamp((goal_dist - 10.0) / 25.0, 0.0, 1.0);
     const double d = std::min(opt.near_mark + (opt.far_mark - opt.near_mark) * k, goal_dist);
@@ -163,11 +158,9 @@ Vec2 mark_spot(const MarkOpponent& opp_now, const Vec2& ball, const MarkingOptio
       // Ball straight behind him: the lean nearly cancels the goal side; stay goal-side then.
       if (lean.norm() > 0.5) dir = lean.normalized();
     }
-    spot = opp.pos + dir * d;
+    spot = at + dir * d;
   }
-  spot.x() = std::clamp(spot.x(), kGoalLineX, -kGoalLineX);
-  spot.y() = std::clamp(spot.y(), -34.0, 34.0);
-  return keep_out_of_goal_area(spot, opp.pos);
+  return keep_out_of_goal_area(clamp_to_pitch(spot), at);
 }
 
 std::vector<int> min_cost_assignment(const std::vector<std::vector<double>>& cost) {

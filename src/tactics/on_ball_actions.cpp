@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "geom/angle.h"
+#include "tactics/goalie_geometry.h"
 
 namespace parallax::tactics {
 
@@ -35,10 +36,6 @@ constexpr double kGoalHalfWidth = 7.5;   // half the goal's width (7.01) and a b
 
 bool in_pitch(const Vec2& p, double margin) {
   return std::fabs(p.x()) < 52.5 - margin && std::fabs(p.y()) < 34.0 - margin;
-}
-
-Vec2 clamp_to_pitch(const Vec2& p) {
-  return Vec2(std::clamp(p.x(), -52.5, 52.5), std::clamp(p.y(), -34.0, 34.0));
 }
 
 // What a lost ball is worth to us: where they get it, or the restart after it went out.

@@ -50,8 +50,8 @@ class TeamDecision {
   bool i_am_fastest(int* my_cycles) const;
   // How many teammates (the goalie aside) reach the ball before us; -1 when we cannot.
   int teammates_ahead(int* my_cycles) const;
-  // A tackle when an opponent contests a ball we can win with high probability, aimed by the
-  // ball race (tackle.h).
+  // A tackle when an opponent contests a ball we can win with high probability, or to deflect a
+  // pass of theirs going by (deflect_pass), aimed by the ball race (tackle.h).
   std::optional<rcss::Command> tackle(const world::WorldModel& wm);
   // Runs the self-intercept skill; logs the prediction when an intercept starts.
   std::optional<rcss::Command> intercept(const world::WorldModel& wm, int predicted);
