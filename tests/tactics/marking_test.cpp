@@ -322,5 +322,76 @@ TEST(MarkingSpot, NeverInsideOurGoalArea) {
   }
 }
 
+// s15h, match 1, cycle 720: their no. 11 dribbles to our byline, pressed by our 5 and covered by
+// our 4; their no. 9 runs in at the far side, 21 m from our no. 3 and 15 m from anyone. The
+// picture's assignment (as the logs had it) gave him to our forward 11, 24 m away, who in his own
+// picture had nobody; our 3 had no mark, and their 9 scored from the far post.
+struct LooseScene {
+  std::vector<Marker> markers;
+  std::vector<std::pair<int, Vec2>> ours;
+  std::vector<MarkOpponent> opps;
+  Vec2 ball{-48.6, -18.5};
+  std::vector<Assignment> marks;
+  LooseScene() {
+    const std::vector<std::pair<int, Vec2>> all = {
+        {2, {-37.6, -21.9}}, {3, {-46.1, -8.4}}, {4, {-41.6, -20.7}}, {5, {-46.4, -7.6}},  {6, {-26.8, -12.2}},
+        {7, {-30.7, -18.1}}, {8, {-31.2, -3.1}}, {9, {-17.3, -26.0}}, {10, {-16.4, -12.5}}, {11, {-14.5, 2.8}}};
+    ours = all;
+    for (const auto& [u, p] : all)
+      if (u != 4 && u != 5) markers.push_back({u, p, p});  // 5 presses, 4 covers
+    opps = {opp(6, -23.9, -11.0), opp(7, -36.4, -1.1), opp(8, -28.4, -18.3), opp(9, -37.1, 10.7),
+            opp(10, -36.4, -23.0), opp(11, -47.5, -19.3)};
+    opps[3].vel = Vec2(-0.6, -0.3);
+    // Marker -> opponent index, as the logs had it, with this picture's dangers.
+    for (const auto& [u, i] : std::vector<std::pair<int, int>>{{2, 4}, {6, 0}, {7, 2}, {8, 1}, {11, 3}})
+      marks.push_back({u, -1, i, opps[static_cast<std::size_t>(i)].unum, Vec2::Zero(),
+                       danger(opps[static_cast<std::size_t>(i)], ball, {})});
+  }
+  std::optional<Assignment> take(int unum) const { return take_loose(unum, markers, ours, opps, ball, 5, {}, marks); }
+};
+
+TEST(MarkingLoose, TheNearestFreeMarkerTakesARunnerNobodyIsNear) {
+  const LooseScene s;
+  const auto a = s.take(3);
+  ASSERT_TRUE(a.has_value());
+  EXPECT_EQ(a->opponent_unum, 9);
+  EXPECT_EQ(a->marker_unum, 3);
+  EXPECT_LT(geom::dist(a->spot, Vec2(-52.5, 0)), geom::dist(s.opps[3].pos, Vec2(-52.5, 0)));  // goal-side
+  // Nobody else takes him: not the far forward whose mark he is in this picture, not the
+  // midfielders with men of their own nearly as dangerous, not the forwards farther away.
+  for (int u : {2, 6, 7, 8, 9, 10, 11}) EXPECT_FALSE(s.take(u).has_value()) << u;
+  // Not the presser, who is no marker.
+  EXPECT_FALSE(s.take(5).has_value());
+}
+
+TEST(MarkingLoose, NobodyTakesAManOneOfOursIsNear) {
+  LooseScene s;
+  s.ours.push_back({4, {-40.5, 4.5}});  // one of ours 7 m from him, nearer than our 3
+  EXPECT_FALSE(s.take(3).has_value());
+  // Once on his way, the taker keeps him: he himself does not count as near.
+  LooseScene t;
+  for (auto& m : t.markers)
+    if (m.unum == 3) m.pos = Vec2(-39.0, 7.5);
+  for (auto& q : t.ours)
+    if (q.first == 3) q.second = Vec2(-39.0, 7.5);
+  ASSERT_TRUE(t.take(3).has_value());
+  EXPECT_EQ(t.take(3)->opponent_unum, 9);
+  // Far from our goal, or long unseen, a free man is left to the assignment.
+  LooseScene far;
+  far.opps[3].pos = Vec2(-20.0, 10.0);
+  EXPECT_FALSE(far.take(3).has_value());
+  LooseScene old;
+  old.opps[3].age = 15;
+  EXPECT_FALSE(old.take(3).has_value());
+}
+
+TEST(MarkingLoose, AMarkerKeepsAManMoreDangerousThanTheLooseOne) {
+  LooseScene s;
+  // Our 3 marks their 7, in front of our goal: he stays on him.
+  s.marks.push_back({3, -1, 1, 7, Vec2::Zero(), danger(s.opps[1], s.ball, {}) + 0.5});
+  const auto a = s.take(3);
+  EXPECT_FALSE(a.has_value());
+}
+
 }  // namespace
 }  // namespace parallax::tactics
