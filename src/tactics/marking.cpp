@@ -246,49 +246,4 @@ std::vector<Assignment> assign_marks(const std::vector<Marker>& markers,
   return out;  // rows are in canonical marker order: by number
 }
 
-std::optional<Assignment> take_loose(int self_unum, const std::vector<Marker>& markers,
-                                     const std::vector<std::pair<int, Vec2>>& ours,
-                                     const std::vector<MarkOpponent>& opponents, const Vec2& ball, int holder,
-                                     const std::vector<Vec2>& others, const std::vector<Assignment>& marks,
-                                     const MarkingOptions& opt, const LooseOptions& lo) {
-  const auto self = std::find_if(markers.begin(), markers.end(), [&](const Marker& m) { return m.unum == self_unum; });
-  if (self == markers.end()) return std::nullopt;
-  auto mark_danger = [&](int unum) {
-    for (const Assignment& a : marks)
-      if (a.marker_unum == unum) return a.danger;
-    return 0.0;
-  };
-  std::optional<Assignment> best;
-  for (int i : canonical_order(opponents)) {
-    const MarkOpponent& o = opponents[static_cast<std::size_t>(i)];
-    if (i == holder || o.goalie || o.age > lo.max_age || o.pos.x() > opt.max_x) continue;
-    if (geom::dist(o.pos, kOurGoal) > lo.zone) continue;
-    const double d = danger(o, ball, others, opt);
-    if (d < lo.min_danger || (best && d <= best->danger)) continue;
-    // Loose: nobody of ours, the decider aside, within the radius and nearer him than the decider.
-    const double mine = geom::dist(self->pos, o.pos);
-    const bool covered = std::any_of(ours.begin(), ours.end(), [&](const std::pair<int, Vec2>& q) {
-      const double dq = geom::dist(q.second, o.pos);
-      return q.first != self_unum && dq < lo.radius && dq < mine;
-    });
-    if (covered) continue;
-    // The taker: the nearest of the markers whose own mark is less dangerous (ties: the lower
-    // number, the markers' order aside).
-    const Vec2 spot = mark_spot(o, ball, opt);
-    const Marker* taker = nullptr;
-    for (const Marker& m : markers) {
-      if (mark_danger(m.unum) + lo.danger_margin >= d) continue;
-      if (!taker) {
-        taker = &m;
-        continue;
-      }
-      const double dm = geom::dist(m.pos, spot), dt = geom::dist(taker->pos, spot);
-      if (dm < dt || (dm == dt && m.unum < taker->unum)) taker = &m;
-    }
-    if (taker && taker->unum == self_unum)
-      best = Assignment{self_unum, static_cast<int>(self - markers.begin()), i, o.unum, spot, d};
-  }
-  return best;
-}
-
 }  // namespace parallax::tactics

@@ -4,8 +4,6 @@
 // every teammate computing it from the same picture gets the same assignment.
 #pragma once
 
-#include <optional>
-#include <utility>
 #include <vector>
 
 #include "geom/vec2.h"
@@ -123,31 +121,5 @@ std::vector<Assignment> assign_marks(const std::vector<Marker>& markers,
                                      int holder, const std::vector<Vec2>& others,
                                      const MarkingOptions& opt = {},
                                      const std::vector<Assignment>& previous = {});
-
-// An opponent near our goal with nobody of ours near him, in this picture: the nearest of our
-// markers whose own mark is less dangerous takes him. Every teammate computes assign_marks from
-// his own picture, and pictures that differ a little gave assignments in which the most
-// dangerous attacker was nobody's (s15h, match 1: at 6 of 8 passes to the scorer his marker was
-// nobody, by the players' own logs, while he ran in unmarked to the far post). Whether a man is
-// loose is judged on positions, which the pictures share far better than they share the
-// assignment's outcome.
-struct LooseOptions {
-  double zone = 24.0;        // within this distance of our goal centre
-  double radius = 8.0;       // loose: no teammate within this of him nearer than the taker (a
-                             // scorer was 8 m or more from all of ours at 40 % of the passes to him)
-  double min_danger = 0.3;   // danger() of at least this
-  double danger_margin = 0.05;  // a marker keeps his own man unless the loose one is this much more dangerous
-  int max_age = 10;          // seen within this many cycles
-};
-
-// `self_unum`: the one of `markers` deciding. `ours`: every field player of ours by number and
-// position, the markers and the presser included (the goalie left out). `marks`: this picture's
-// assignment (assign_marks). The result is the assignment to put in place of the decider's own,
-// or none.
-std::optional<Assignment> take_loose(int self_unum, const std::vector<Marker>& markers,
-                                     const std::vector<std::pair<int, Vec2>>& ours,
-                                     const std::vector<MarkOpponent>& opponents, const Vec2& ball, int holder,
-                                     const std::vector<Vec2>& others, const std::vector<Assignment>& marks,
-                                     const MarkingOptions& opt = {}, const LooseOptions& lo = {});
 
 }  // namespace parallax::tactics

@@ -224,15 +224,6 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
   mo.max_age = kMaxMarkAge;
   s.marks = assign_marks(markers, opps, ball, s.holder_index, others, mo,
                          previous ? previous->marks : std::vector<Assignment>{});
-  // A dangerous man whom nobody is near is ours to take, whatever this picture's assignment says.
-  if (const auto loose = take_loose(g.unum(), markers, field_players, opps, ball, s.holder_index, others, s.marks, mo)) {
-    s.marks.erase(std::remove_if(s.marks.begin(), s.marks.end(),
-                                 [&](const Assignment& a) { return a.marker_unum == g.unum(); }),
-                  s.marks.end());
-    s.marks.insert(std::lower_bound(s.marks.begin(), s.marks.end(), *loose,
-                                    [](const Assignment& a, const Assignment& b) { return a.marker_unum < b.marker_unum; }),
-                   *loose);
-  }
 
   // The defensive line: the back four's formation line, the ball, and attackers running behind.
   double formation_line = 0.0;
