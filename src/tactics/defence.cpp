@@ -28,6 +28,8 @@ constexpr double kUrgentGoalDistance = 40.0;
 constexpr int kTakeBallMargin = 1;
 // A presser whose press lookahead is at most this is goal-side of the holder now: he engages.
 constexpr int kEngageCycles = 2;
+// A far-side keeper's line spot is at least this far to his side of the middle of our goal.
+constexpr double kFarLineY = 3.0;
 }  // namespace
 
 bool run_hard(const DefenceTarget& t, const Vec2& self) {
@@ -69,6 +71,9 @@ DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2
     t.pos = Vec2(std::min(home.x(), s.defence_line_x), home.y());
     // Squeeze towards the ball's side: the line stays compact across the pitch.
     t.pos.y() = 0.7 * home.y() + 0.3 * std::clamp(ball.y(), -20.0, 20.0);
+    // A far-side keeper holds his side of our goal, the far post at least.
+    if (std::find(s.far_keepers.begin(), s.far_keepers.end(), unum) != s.far_keepers.end())
+      t.pos.y() = s.far_side * std::max(s.far_side * t.pos.y(), kFarLineY);
     t.pos = keep_out_of_goal_area(t.pos, home);
     t.urgent = geom::dist(ball, kOurGoal) < kUrgentGoalDistance;
     return t;

@@ -14,6 +14,8 @@ namespace parallax::tactics {
 namespace {
 
 const Vec2 kOurGoal(kGoalLineX, 0.0);
+// The cost of a mark a marker may not take: above any stay cost, still finite for the solver.
+constexpr double kNotHis = 1e6;
 
 // Distance from `q` to the pass segment from `from` (length len, unit u) less what a player that
 // far along the pass can cover sideways while the ball travels.
@@ -226,6 +228,10 @@ std::vector<Assignment> assign_marks(const std::vector<Marker>& markers,
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Marker& m = markers[static_cast<std::size_t>(rows[r])];
     for (std::size_t t = 0; t < nt; ++t) {
+      if (m.keep_side != 0 && threats[t].spot.y() * m.keep_side < -opt.keep_side_slack) {
+        cost[r][t] = kNotHis;  // the other side of our goal: he stays rather than go there
+        continue;
+      }
       cost[r][t] = geom::dist(m.pos, threats[t].spot) +
                    opt.home_weight * geom::dist(m.home, threats[t].spot) -
                    opt.danger_bonus * threats[t].danger;
@@ -237,7 +243,8 @@ std::vector<Assignment> assign_marks(const std::vector<Marker>& markers,
   const std::vector<int> col = min_cost_assignment(cost);
   std::vector<Assignment> out;
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    if (col[r] < 0 || static_cast<std::size_t>(col[r]) >= nt) continue;
+    if (col[r] < 0 || static_cast<std::size_t>(col[r]) >= nt || cost[r][static_cast<std::size_t>(col[r])] >= kNotHis)
+      continue;
     const Threat& t = threats[static_cast<std::size_t>(col[r])];
     const Marker& m = markers[static_cast<std::size_t>(rows[r])];
     out.push_back({m.unum, rows[r], t.index, opponents[static_cast<std::size_t>(t.index)].unum,

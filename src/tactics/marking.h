@@ -27,6 +27,9 @@ struct Marker {
   int unum = 0;
   Vec2 pos = Vec2::Zero();   // where he is now
   Vec2 home = Vec2::Zero();  // his formation position for this ball
+  // +1 or -1: he keeps to that side of our goal (y > 0 or y < 0) and marks nobody whose spot is
+  // more than MarkingOptions::keep_side_slack the other side of its middle; 0: anywhere.
+  int keep_side = 0;
 };
 
 struct MarkingOptions {
@@ -49,6 +52,7 @@ struct MarkingOptions {
   // A pair (marker, opponent by number) assigned last cycle costs this much less: marks do not
   // flip between two near-equal opponents from one cycle to the next.
   double keep_bonus = 4.0;
+  double keep_side_slack = 2.0;  // Marker::keep_side
   // mark_spot()
   double shoot_dist = 22.0;  // within this distance of our goal centre he can shoot
   double lane_range = 25.0;  // ball within this of him: mark the pass lane (when not shooting)

@@ -30,6 +30,8 @@ constexpr double kGoalLine = 52.5, kTouchLine = 34.0;
 // A defender whose formation place with the ball on the centre spot is this close to the middle
 // is a centre back.
 constexpr double kCentreBackLane = 10.0;
+// far_side_of: the ball beyond these (our third, out wide).
+constexpr double kFarSideX = -30.0, kFarSideY = 8.0;
 }  // namespace
 
 double defence_line(const Vec2& ball, double deepest_runner_x, double formation_line_x) {
@@ -70,6 +72,11 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
 }
 
 bool wide_near_goal(const Vec2& p) { return p.x() < -32.5 && std::fabs(p.y()) > 12.0; }
+
+int far_side_of(const Vec2& ball) {
+  if (ball.x() >= kFarSideX || std::fabs(ball.y()) <= kFarSideY) return 0;
+  return ball.y() > 0.0 ? -1 : 1;
+}
 
 PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles,
                      const PressPlan& previous, const Vec2& run, const std::vector<int>& box_keepers) {
@@ -145,6 +152,13 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
   s.they_win_ball = s.their_cycles >= 0 && (s.our_cycles < 0 || s.their_cycles <= s.our_cycles);
 
   const Vec2 ball = wm.ball().pos;
+  s.far_side = far_side_of(ball);
+  if (s.far_side != 0)
+    for (int u = 2; u <= 11; ++u)
+      if (formations.role(u) == Role::kDefender &&
+          formations.get(Shape::kNormal).position(u, Vec2::Zero()).y() * s.far_side > 0.0)
+        s.far_keepers.push_back(u);
+  auto far_keeper = [&](int u) { return std::find(s.far_keepers.begin(), s.far_keepers.end(), u) != s.far_keepers.end(); };
   s.shape = shape_for(g.play_mode(), g.side(), ball, s.our_cycles, s.their_cycles);
   const Formation& formation = formations.get(s.shape);
   // Our positions as we know them (ourselves exactly, teammates from the world model, the long
@@ -188,7 +202,7 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
     if (wide_near_goal(at))
       for (int u = 2; u <= 11; ++u)
         if (formations.role(u) == Role::kDefender &&
-            std::fabs(formations.get(Shape::kNormal).position(u, Vec2::Zero()).y()) < kCentreBackLane)
+            (far_keeper(u) || std::fabs(formations.get(Shape::kNormal).position(u, Vec2::Zero()).y()) < kCentreBackLane))
           box_keepers.push_back(u);
     const PressPlan plan = plan_press(field_players, at, s.their_cycles, before, run, box_keepers);
     s.presser = plan.presser;
@@ -209,7 +223,8 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
     const bool marks = (role == Role::kDefender || role == Role::kMidfielder || (forwards_mark && role == Role::kForward)) &&
                        u != s.presser && u != s.cover;
     if (marks)
-      markers.push_back({u, all_ours[static_cast<std::size_t>(u - 1)], formation.position(u, ball)});
+      markers.push_back({u, all_ours[static_cast<std::size_t>(u - 1)], formation.position(u, ball),
+                         far_keeper(u) ? s.far_side : 0});
     else
       others.push_back(all_ours[static_cast<std::size_t>(u - 1)]);
   }

@@ -33,6 +33,13 @@ struct Situation {
   int press_cycles = -1;  // the presser's lookahead (press_lookahead): 0-2 when he is goal-side now
   int cover = 0;    // our unum who covers behind the presser
 
+  // With the ball out wide in our third (far_side_of): +1 or -1, the side of our goal away from
+  // it (y > 0 or y < 0), and our defenders whose place is on that side; 0 and none otherwise.
+  // They keep that side: they neither press nor cover a holder out wide near our goal, mark only
+  // men on their side, and hold the line there.
+  int far_side = 0;
+  std::vector<int> far_keepers;
+
   std::vector<Assignment> marks;  // who of ours marks whom
   double defence_line_x = -52.5;  // the x our back four keep when they defend
   double offside_line_x = 52.5;   // our attackers stay behind this (their second-last, the ball)
@@ -79,6 +86,13 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
 PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles,
                      const PressPlan& previous = {}, const Vec2& run = Vec2::Zero(),
                      const std::vector<int>& box_keepers = {});
+
+// The side of our goal away from a ball out wide in our third (x < -30, |y| > 8, our frame): +1
+// (y > 0) or -1; 0 elsewhere. At 110 passes to a scorer from within 12 m of our goal line and 8 m
+// or more to the side (s15g, s15h), the scorer was on the far side 72 times; we had 0.55 field
+// players there (x < -30, 2 m or more past the middle) and they 1.01, while on the ball's side
+// we had 4.98 and they 3.35.
+int far_side_of(const Vec2& ball);
 
 // A holder at `p` is out wide near our goal: beyond the goal's width plus a few metres to the
 // side, inside our last 20 m. From there HELIOS crosses or cuts back rather than shoots (g6: 110

@@ -113,6 +113,13 @@ TEST(DefenceLine, DropsWithTheBallAndForRunnersButNotIntoTheGoalArea) {
   EXPECT_GE(defence_line(Vec2(-50.0, 0.0), -51.0, -20.0), -45.5);  // never in the goal area
 }
 
+TEST(FarSide, TheBallOutWideInOurThirdGivesTheOtherSide) {
+  EXPECT_EQ(far_side_of(Vec2(-48.0, -16.0)), 1);
+  EXPECT_EQ(far_side_of(Vec2(-35.0, 20.0)), -1);
+  EXPECT_EQ(far_side_of(Vec2(-45.0, 3.0)), 0);   // in front of goal
+  EXPECT_EQ(far_side_of(Vec2(-20.0, -25.0)), 0);  // out of our third
+}
+
 Situation defending(const Vec2& holder) {
   Situation s;
   s.they_win_ball = true;
@@ -151,6 +158,22 @@ TEST(DefenceTarget, EachTaskItsPlace) {
   const DefenceTarget line = defence_target(s, 4, Role::kDefender, Vec2(-30, -15), holder, 9);
   EXPECT_EQ(line.task, DefenceTask::kLine);
   EXPECT_DOUBLE_EQ(line.pos.x(), -38.0);
+}
+
+TEST(DefenceTarget, AFarSideKeeperHoldsTheLineOnHisSide) {
+  // Ball at our left byline: our right centre back's line spot would be squeezed across the
+  // middle; as the far side's keeper he stays at the far post at least.
+  const Vec2 ball(-49.0, -18.0);
+  Situation s;
+  s.defence_line_x = -45.0;
+  s.far_side = 1;
+  s.far_keepers = {3, 5};
+  const DefenceTarget keep = defence_target(s, 3, Role::kDefender, Vec2(-44.0, 1.0), ball, -1);
+  EXPECT_EQ(keep.task, DefenceTask::kLine);
+  EXPECT_GE(keep.pos.y(), 3.0);
+  // Our left centre back, on the ball's side, is squeezed towards it as before.
+  const DefenceTarget near = defence_target(s, 2, Role::kDefender, Vec2(-44.0, -10.0), ball, -1);
+  EXPECT_LT(near.pos.y(), -10.0);
 }
 
 TEST(DefenceTarget, OnlyThePressAndRealRunsGoAtFullEffort) {

@@ -208,6 +208,29 @@ TEST(MarkingAssign, LastCyclesMarksAreKeptWhenNearlyAsGood) {
   EXPECT_EQ(pairs(assign_marks(moved, os, ball, -1, {}, {}, before)), (std::set<std::pair<int, int>>{{2, 7}, {3, 9}}));
 }
 
+TEST(MarkingAssign, AFarSideKeeperMarksOnlyOnHisSide) {
+  // The ball at our left byline (y < 0); our right back (keep_side +1) is nearest to their
+  // forward on the ball's side, but he keeps the far side: he takes the runner at the far post,
+  // and the ball-side forward goes to the other marker, though he is farther from him.
+  const Vec2 ball(-50.0, -16.0);
+  Marker far_back = marker(5, -44.0, -6.0);
+  far_back.keep_side = 1;
+  const std::vector<Marker> ms{far_back, marker(7, -30.0, 10.0)};
+  const std::vector<MarkOpponent> os{opp(10, -43.0, -8.0), opp(9, -40.0, 8.0)};
+  const auto a = assign_marks(ms, os, ball, -1, {});
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0].marker_unum, 5);
+  EXPECT_EQ(a[0].opponent_unum, 9);
+  EXPECT_EQ(a[1].opponent_unum, 10);
+  // Without the far side to keep, the nearest takes the nearer man.
+  std::vector<Marker> free_ms = ms;
+  free_ms[0].keep_side = 0;
+  EXPECT_EQ(assign_marks(free_ms, os, ball, -1, {})[0].opponent_unum, 10);
+  // Alone with only the ball-side man to mark, he stays in his zone rather than cross.
+  const auto alone = assign_marks({far_back}, {opp(10, -43.0, -8.0)}, ball, -1, {});
+  EXPECT_TRUE(alone.empty());
+}
+
 TEST(MarkingDanger, AnAttackerInOurBoxOutweighsOneInMidfield) {
   const std::vector<Vec2> none;
   const Vec2 ball(-45, -20);
