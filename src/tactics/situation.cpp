@@ -114,11 +114,7 @@ PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& 
     plan.press_cycles = p->k;
     plan.press_point = p->spot;
     plan.cover_point = blocking_point(plan.press_point, kOurGoal, kCoverDistance - kPressDistance);
-    // No cover for a holder out wide near our goal: behind the press there is only our goal
-    // line, and the cover stood by the ball with the presser while the man the cut-back went to
-    // was free (at 39 % of the passes to a scorer nobody of ours was within 8 m of him). He marks.
-    if (!keep_box)
-      if (const Cand* q = pick(previous.cover, p->unum)) plan.cover = q->unum;
+    if (const Cand* q = pick(previous.cover, p->unum)) plan.cover = q->unum;
   }
   return plan;
 }

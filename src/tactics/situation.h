@@ -81,8 +81,7 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
 // `box_keepers` (our centre backs): with the holder out wide near our goal (wide_near_goal) they
 // neither press nor cover while anyone else can: a wide player goes out and they keep the box.
 // (By the lookahead a centre back is nearly always first: the holder is assumed to dribble at
-// goal, towards him.) Once the holder comes inside, they press like anyone. Nobody covers a
-// holder out wide near our goal: the one who would have marks instead.
+// goal, towards him.) Once the holder comes inside, they press like anyone.
 PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& holder, int their_cycles,
                      const PressPlan& previous = {}, const Vec2& run = Vec2::Zero(),
                      const std::vector<int>& box_keepers = {});
