@@ -36,7 +36,7 @@ constexpr double kHoldCost = 2.0;        // what holding the ball a cycle gives 
 // at chance 0 (18 a match, 27 % kept).
 constexpr double kHoldCostPerHeldCycle = 1.0;
 constexpr double kMaxHoldCost = 15.0;
-constexpr double kGoalHalfWidth = 7.5;   // half the goal's width (7.01) and a ball's noise beyond
+constexpr double kNoisyGoalHalfWidth = 7.5;  // half the goal's width (7.01) and a ball's noise beyond
 
 bool in_pitch(const Vec2& p, double margin) {
   return std::fabs(p.x()) < 52.5 - margin && std::fabs(p.y()) < 34.0 - margin;
@@ -47,7 +47,7 @@ double loss_value(const Vec2& at, bool out) {
   if (out && at.x() > 52.0) return FieldValue::theirs(Vec2(36.0, at.y()));  // their goal kick
   // Over our goal line: between the posts a goal against, else their corner kick.
   if (out && at.x() < -52.0) {
-    if (std::fabs(at.y()) < kGoalHalfWidth) return -FieldValue::kGoal;
+    if (std::fabs(at.y()) < kNoisyGoalHalfWidth) return -FieldValue::kGoal;
     return FieldValue::theirs(Vec2(-52.5, std::copysign(34.0, at.y())));
   }
   return FieldValue::theirs(clamp_to_pitch(at));
@@ -56,6 +56,15 @@ double loss_value(const Vec2& at, bool out) {
 int later_delay(const HolderState& s) { return s.elapsed > 0 ? 1 : 0; }  // the receiver's trap
 
 }  // namespace
+
+bool heads_into_our_goal(const Vec2& from, const Vec2& vel, double decay) {
+  const double speed = vel.norm();
+  if (vel.x() >= 0.0 || speed < 1e-9) return false;
+  const Vec2 u = vel / speed;
+  const double along = (from.x() + 52.5) / -u.x();  // to our goal line
+  if (along > speed / (1.0 - decay)) return false;   // it stops short
+  return std::fabs(from.y() + u.y() * along) < kNoisyGoalHalfWidth;
+}
 
 const char* on_ball_kind_name(OnBallKind k) {
   switch (k) {
@@ -119,6 +128,9 @@ OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallK
   a.lost_at = r.opp >= 0 ? r.opp_ball : (r.out_cycle >= 0 ? r.out_ball : a.end);
   a.success_value = FieldValue::ours(a.end) - FieldValue::kPerCycle * a.cycles;
   a.failure_value = loss_value(a.lost_at, out);
+  // A ball on its way into our goal that its receiver misses goes in: a tackle deflected at our
+  // goalie (judged 0.77 to reach him) rolled past him into the net (s16d, match 6).
+  if (heads_into_our_goal(state.ball, vel, field.sp->ball_decay)) a.failure_value = -FieldValue::kGoal;
   a.value = a.chance * a.success_value + (1.0 - a.chance) * a.failure_value;
   return a;
 }

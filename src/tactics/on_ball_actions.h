@@ -63,6 +63,11 @@ struct ActionOptions {
 std::vector<OnBallAction> generate_actions(const RaceField& field, const HolderState& state,
                                            const ActionOptions& opt = {});
 
+// A ball kicked from `from` with `vel`, left alone, crosses our goal line between the posts (and
+// a ball's noise beside them). A kick or tackle on such a path that fails is a goal against, not
+// a ball lost where they meet it.
+bool heads_into_our_goal(const Vec2& from, const Vec2& vel, double decay);
+
 // The single evaluations (exposed for tests and the benchmark).
 OnBallAction evaluate_kick(const RaceField& field, const HolderState& state, OnBallKind kind,
                            const Vec2& target, double speed, int receiver);

@@ -328,5 +328,21 @@ TEST(OnBallActions, NoHoldBesideAnOpponentInOurThird) {
   EXPECT_TRUE(has_hold(generate_actions(mid.field, mid.root)));
 }
 
+TEST(OnBallActions, AFailedKickIntoOurGoalIsAGoalAgainst) {
+  EXPECT_TRUE(heads_into_our_goal(Vec2(-40.0, -3.0), Vec2(-2.7, 1.5), kSp.ball_decay));
+  EXPECT_FALSE(heads_into_our_goal(Vec2(-40.0, -3.0), Vec2(-2.7, -2.5), kSp.ball_decay));  // wide of the post
+  EXPECT_FALSE(heads_into_our_goal(Vec2(-20.0, 0.0), Vec2(-1.0, 0.0), kSp.ball_decay));    // stops 16 m short
+  EXPECT_FALSE(heads_into_our_goal(Vec2(-40.0, 0.0), Vec2(1.0, 0.0), kSp.ball_decay));
+  // The same touch towards a teammate in front of our goal, once along the goal line's way
+  // and once across it: the one that would go in if he missed it is worth less.
+  Scene s(Vec2(-40.0, -3.0));
+  s.mate(Vec2(-47.0, 1.0), 6);
+  s.opp(Vec2(-36.0, -8.0), 11);
+  const OnBallAction in = evaluate_touch(s.field, s.root, OnBallKind::kSpace, Vec2(-2.2, 1.25), -1);
+  EXPECT_DOUBLE_EQ(in.failure_value, -FieldValue::kGoal);
+  const OnBallAction away = evaluate_touch(s.field, s.root, OnBallKind::kSpace, Vec2(-0.5, 2.5), -1);
+  EXPECT_GT(away.failure_value, -FieldValue::kGoal);
+}
+
 }  // namespace
 }  // namespace parallax::tactics
