@@ -13,10 +13,6 @@ namespace {
 
 const Vec2 kTheirGoal(52.5, 0.0);
 constexpr double kLaterKickAccel = 2.3;  // a receiver kicking the ball he has just stopped
-// A hold in our third (x below this) needs at least this chance (margin_probability: an
-// opponent 3 cycles or more away).
-constexpr double kContestedHoldX = -17.5;
-constexpr double kMinContestedHoldChance = 0.5;
 constexpr double kSafeMargin = 4.0;      // cycles of margin when no opponent gets there at all
 // Margin a kick loses per cycle of the ball's travel to its receiver. Measured (10 matches against
 // HELIOS base): kicks the model gave 0.99 or more arrived at 83-86 % as passes to a teammate but
@@ -381,14 +377,7 @@ std::vector<OnBallAction> generate_actions(const RaceField& field_in, const Hold
   if (opt.shots && geom::dist(ball, kTheirGoal) < opt.shot_range) {
     for (const double y : {-6.0, -4.0, -2.0, 0.0, 2.0, 4.0, 6.0}) out.push_back(evaluate_shot(field, state, y));
   }
-  if (opt.hold && state.can_hold) {
-    OnBallAction h = evaluate_hold(field, state);
-    // In our third a hold they are about to take is no option: an opponent at the ball shoots
-    // while we hold it (both kicks act in the same cycle), and any kick away is better. In 10
-    // matches (s16d) 10 goals against followed a hold there within 7 cycles, most with no touch
-    // of theirs in between.
-    if (!(ball.x() < kContestedHoldX && h.chance < kMinContestedHoldChance)) out.push_back(h);
-  }
+  if (opt.hold && state.can_hold) out.push_back(evaluate_hold(field, state));
   return out;
 }
 

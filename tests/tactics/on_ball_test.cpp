@@ -3,7 +3,6 @@
 // guarded goal, dribbles away from a near opponent, and a chain that finds pass-then-shot.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "tactics/ball_race.h"
@@ -305,27 +304,6 @@ TEST(FieldValue, KeepingTheBallAheadIsWorthMoreThanLosingItAtHome) {
   EXPECT_LT(FieldValue::ours(Vec2(-45, 0)), FieldValue::theirs(Vec2(0, 0)));
   EXPECT_GT(FieldValue::ours(Vec2(-30, 0)), FieldValue::theirs(Vec2(-30, 0)) + 40.0);
   EXPECT_NEAR(FieldValue::ours(Vec2(-52.5, 0)), FieldValue::value(Vec2(-52.5, 0)), 1e-9);
-}
-
-TEST(OnBallActions, NoHoldBesideAnOpponentInOurThird) {
-  auto has_hold = [](const std::vector<OnBallAction>& as) {
-    return std::any_of(as.begin(), as.end(), [](const OnBallAction& a) { return a.kind == OnBallKind::kHold; });
-  };
-  // At our penalty spot's edge with their forward at the ball: every other kick, but no hold.
-  Scene box(Vec2(-44.0, 6.0));
-  box.opp(Vec2(-43.6, 5.3), 11);
-  box.mate(Vec2(-30.0, 15.0), 7);
-  const auto in_box = generate_actions(box.field, box.root);
-  EXPECT_FALSE(has_hold(in_box));
-  EXPECT_FALSE(in_box.empty());
-  // With nobody near, the hold is there.
-  Scene free(Vec2(-44.0, 6.0));
-  free.opp(Vec2(-30.0, 0.0), 11);
-  EXPECT_TRUE(has_hold(generate_actions(free.field, free.root)));
-  // In midfield the contested hold is still weighed.
-  Scene mid(Vec2(0.0, 6.0));
-  mid.opp(Vec2(0.4, 5.3), 11);
-  EXPECT_TRUE(has_hold(generate_actions(mid.field, mid.root)));
 }
 
 TEST(OnBallActions, AFailedKickIntoOurGoalIsAGoalAgainst) {
