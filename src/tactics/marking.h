@@ -50,10 +50,8 @@ struct MarkingOptions {
   double danger_bonus = 30.0;
   double stay_cost = 35.0;
   // A pair (marker, opponent by number) assigned last cycle costs this much less: marks do not
-  // flip between two near-equal opponents from one cycle to the next. With 4 a centre back's
-  // mark changed every 1-8 cycles while the ball was in our third (s16d, match 1), between spots
-  // up to 20 m apart.
-  double keep_bonus = 12.0;
+  // flip between two near-equal opponents from one cycle to the next.
+  double keep_bonus = 4.0;
   double keep_side_slack = 2.0;  // Marker::keep_side
   // mark_spot()
   double shoot_dist = 22.0;  // within this distance of our goal centre he can shoot

@@ -204,9 +204,8 @@ TEST(MarkingAssign, LastCyclesMarksAreKeptWhenNearlyAsGood) {
   before[1].opponent_unum = 7;
   EXPECT_EQ(pairs(assign_marks(ms, os, ball, -1, {}, {}, before)), (std::set<std::pair<int, int>>{{2, 9}, {3, 7}}));
   // Far worse than last cycle's: changed after all.
-  const std::vector<MarkOpponent> apart = {opp(7, -38, 8), opp(9, -38, -8)};
-  const std::vector<Marker> moved = {marker(2, -38, 12), marker(3, -38, -12)};
-  EXPECT_EQ(pairs(assign_marks(moved, apart, ball, -1, {}, {}, before)), (std::set<std::pair<int, int>>{{2, 7}, {3, 9}}));
+  const std::vector<Marker> moved = {marker(2, -38, 6), marker(3, -38, -6)};
+  EXPECT_EQ(pairs(assign_marks(moved, os, ball, -1, {}, {}, before)), (std::set<std::pair<int, int>>{{2, 7}, {3, 9}}));
 }
 
 TEST(MarkingAssign, AFarSideKeeperMarksOnlyOnHisSide) {
