@@ -124,12 +124,12 @@ Kicker ball_toucher(const world::WorldModel& wm) {
 }
 
 std::optional<Vec2> free_receiver(const Vec2& from, const std::vector<Vec2>& teammates,
-                                  const std::vector<Vec2>& opponents, double min_x) {
+                                  const std::vector<Vec2>& opponents) {
   std::optional<Vec2> best;
   double best_score = -1e9;
   for (const Vec2& t : teammates) {
     const double d = geom::dist(t, from);
-    if (d < 8.0 || d > 40.0 || t.x() < min_x) continue;
+    if (d < 8.0 || d > 40.0 || t.x() < -40.0) continue;
     double room = 15.0;
     for (const Vec2& o : opponents) {
       // An opponent near the throw's line counts as near him too.
@@ -148,13 +148,13 @@ std::optional<Vec2> free_receiver(const Vec2& from, const std::vector<Vec2>& tea
   return best;
 }
 
-std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from, double min_x) {
+std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from) {
   std::vector<Vec2> mates, opps;
   for (const auto& t : wm.teammates())
     if (t.age <= 4 && !t.goalie && t.unum != 1) mates.push_back(t.pos);
   for (const auto& o : wm.opponents())
     if (o.age <= 10) opps.push_back(o.pos);
-  return free_receiver(from, mates, opps, min_x);
+  return free_receiver(from, mates, opps);
 }
 
 std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,
@@ -191,10 +191,7 @@ std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, Goali
   if (auto c = mem.restart_kick.next(wm, now)) return c;
   Vec2 target(-10.0, ball.y() >= 0 ? 30.0 : -30.0);  // long, at the wing
   double speed = 3.0;
-  // At a goal kick their forwards wait at our area's edge for the ball to leave it (HELIOS
-  // base: at the point where it will): a receiver beyond them, or the long kick.
-  const bool goal_kick = g.play_mode().kind == PlayModeKind::kGoalKick;
-  if (auto t = free_teammate(wm, ball, goal_kick ? kGoalKickMinX : kThrowMinX)) {
+  if (auto t = free_teammate(wm, ball)) {
     target = *t;
     speed = pass_speed(wm, geom::dist(*t, ball), kThrowArrive);
   }

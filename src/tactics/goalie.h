@@ -79,21 +79,16 @@ std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, Goali
 
 // The teammate to throw to (a goal kick, after a catch): the one with the most room (the
 // distance to the nearest opponent, or half an opponent's distance from the throw's line scaled
-// by how far along it he stands), less for a long throw, 8-40 m away and at x >= min_x;
+// by how far along it he stands), less for a long throw, 8-40 m away and in front of our area;
 // nullopt when nobody has kThrowRoom: then the goalie kicks long at the wing. An opponent near
 // the receiver counts at half his distance (the lane term at the line's end), so 4.5 asks for
 // about 9 m. In 6 matches (i0) HELIOS won 34 of the goalie's kicks in our third, short throws
 // of 1.2-1.8 m a cycle at goal kicks among them, and scored after 42 % of them (a score of 3
 // was enough then, an opponent about 6 m away).
-// Receivers stand at x >= min_x: kThrowMinX after a catch, kGoalKickMinX at a goal kick (in 5
-// matches, s15g, 13 of our 16 goal kicks were won by HELIOS at x = -33 to -39, just outside our
-// area, where its forwards wait for the ball to leave it; 5 were followed by a goal within 150
-// cycles).
 constexpr double kThrowRoom = 4.5;
-constexpr double kThrowMinX = -40.0, kGoalKickMinX = -28.0;
 std::optional<Vec2> free_receiver(const Vec2& from, const std::vector<Vec2>& teammates,
-                                  const std::vector<Vec2>& opponents, double min_x = kThrowMinX);
+                                  const std::vector<Vec2>& opponents);
 // The same from the world model (teammates seen within 4 cycles, opponents within 10).
-std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from, double min_x = kThrowMinX);
+std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from);
 
 }  // namespace parallax::tactics

@@ -139,13 +139,6 @@ TEST(GoalieThrow, OnlyARealFreeTeammateGetsTheThrow) {
   EXPECT_NEAR(b->y(), -5.0, 1e-9);
   // Nobody within 8-40 m in front of our area.
   EXPECT_FALSE(free_receiver(from, {Vec2(-44.0, 12.0), Vec2(-2.0, 0.0)}, {}));
-  // At a goal kick only a receiver beyond their forwards at our area's edge: the centre back
-  // just outside it is passed over for the wide man upfield.
-  const Vec2 kick(-47.0, 9.16);
-  const std::vector<Vec2> mates{Vec2(-33.0, 11.0), Vec2(-27.0, 26.0)};
-  const std::vector<Vec2> opps{Vec2(-26.0, 5.0), Vec2(-20.0, 33.0)};
-  ASSERT_EQ(free_receiver(kick, mates, opps), std::optional<Vec2>(mates[0]));
-  EXPECT_EQ(free_receiver(kick, mates, opps, kGoalKickMinX), std::optional<Vec2>(mates[1]));
 }
 
 }  // namespace
