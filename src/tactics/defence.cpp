@@ -72,7 +72,7 @@ DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2
     // Squeeze towards the ball's side: the line stays compact across the pitch.
     t.pos.y() = 0.7 * home.y() + 0.3 * std::clamp(ball.y(), -20.0, 20.0);
     // A far-side keeper holds his side of our goal, the far post at least.
-    if (std::find(s.far_keepers.begin(), s.far_keepers.end(), unum) != s.far_keepers.end())
+    if (is_far_keeper(s, unum))
       t.pos.y() = s.far_side * std::max(s.far_side * t.pos.y(), kFarLineY);
     t.pos = keep_out_of_goal_area(t.pos, home);
     t.urgent = geom::dist(ball, kOurGoal) < kUrgentGoalDistance;

@@ -57,7 +57,7 @@ bool heads_into_our_goal(const Vec2& from, const Vec2& vel, double decay) {
   const double speed = vel.norm();
   if (vel.x() >= 0.0 || speed < 1e-9) return false;
   const Vec2 u = vel / speed;
-  const double along = (from.x() + 52.5) / -u.x();  // to our goal line
+  const double along = (from.x() - kGoalLineX) / -u.x();  // to our goal line
   if (along > speed / (1.0 - decay)) return false;   // it stops short
   return std::fabs(from.y() + u.y() * along) < kNoisyGoalHalfWidth;
 }

@@ -119,6 +119,10 @@ PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& 
   return plan;
 }
 
+bool is_far_keeper(const Situation& s, int unum) {
+  return std::find(s.far_keepers.begin(), s.far_keepers.end(), unum) != s.far_keepers.end();
+}
+
 const Assignment* my_mark(const Situation& s, int unum) {
   for (const auto& a : s.marks)
     if (a.marker_unum == unum) return &a;
@@ -148,13 +152,12 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
   s.they_win_ball = s.their_cycles >= 0 && (s.our_cycles < 0 || s.their_cycles <= s.our_cycles);
 
   const Vec2 ball = wm.ball().pos;
+  // A player's side of the pitch: his place with the ball on the centre spot.
+  auto centre_place_y = [&](int unum) { return formations.get(Shape::kNormal).position(unum, Vec2::Zero()).y(); };
   s.far_side = far_side_of(ball);
   if (s.far_side != 0)
     for (int u = 2; u <= 11; ++u)
-      if (formations.role(u) == Role::kDefender &&
-          formations.get(Shape::kNormal).position(u, Vec2::Zero()).y() * s.far_side > 0.0)
-        s.far_keepers.push_back(u);
-  auto far_keeper = [&](int u) { return std::find(s.far_keepers.begin(), s.far_keepers.end(), u) != s.far_keepers.end(); };
+      if (formations.role(u) == Role::kDefender && centre_place_y(u) * s.far_side > 0.0) s.far_keepers.push_back(u);
   s.shape = shape_for(g.play_mode(), g.side(), ball, s.our_cycles, s.their_cycles);
   const Formation& formation = formations.get(s.shape);
   // Our positions as we know them (ourselves exactly, teammates from the world model, the long
@@ -198,7 +201,7 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
     if (wide_near_goal(at))
       for (int u = 2; u <= 11; ++u)
         if (formations.role(u) == Role::kDefender &&
-            (far_keeper(u) || std::fabs(formations.get(Shape::kNormal).position(u, Vec2::Zero()).y()) < kCentreBackLane))
+            (is_far_keeper(s, u) || std::fabs(centre_place_y(u)) < kCentreBackLane))
           box_keepers.push_back(u);
     const PressPlan plan = plan_press(field_players, at, s.their_cycles, before, run, box_keepers);
     s.presser = plan.presser;
@@ -220,7 +223,7 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
                        u != s.presser && u != s.cover;
     if (marks)
       markers.push_back({u, all_ours[static_cast<std::size_t>(u - 1)], formation.position(u, ball),
-                         far_keeper(u) ? s.far_side : 0});
+                         is_far_keeper(s, u) ? s.far_side : 0});
     else
       others.push_back(all_ours[static_cast<std::size_t>(u - 1)]);
   }

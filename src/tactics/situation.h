@@ -102,4 +102,7 @@ bool wide_near_goal(const Vec2& p);
 // The assignment for this cycle from the world model's picture.
 const Assignment* my_mark(const Situation& s, int unum);
 
+// `unum` is one of the situation's far-side keepers (Situation::far_keepers).
+bool is_far_keeper(const Situation& s, int unum);
+
 }  // namespace parallax::tactics
