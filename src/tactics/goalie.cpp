@@ -223,6 +223,33 @@ physics::InterceptResult catch_intercept(const rcss::ServerParams& sp, const rcs
   return catch_allowed(sp, at, 0.3) ? r : none;
 }
 
+namespace {
+
+CatchSituation catch_situation(const world::WorldModel& wm, const GoalieMemory& mem) {
+  const auto& g = wm.game();
+  CatchSituation cs;
+  cs.play_on = g.play_mode().kind == PlayModeKind::kPlayOn;
+  cs.ball = wm.ball().pos;
+  cs.cycles_since_catch = static_cast<int>(std::min<long>(g.cycles_sensed() - mem.last_catch_attempt, 1000));
+  cs.last_kicker = mem.last_kicker;
+  cs.kicker_before_last = mem.kicker_before_last;
+  return cs;
+}
+
+}  // namespace
+
+std::optional<rcss::Command> goalie_catch(const world::WorldModel& wm, GoalieMemory& mem,
+                                          std::vector<std::string>& events) {
+  const auto& g = wm.game();
+  const auto& sp = g.server();
+  if (!catch_allowed(sp, catch_situation(wm, mem), 0.3) || wm.ball().age > 1) return std::nullopt;
+  const CatchChance c = best_catch(sp, g.self_type(), wm.self().pos, wm.self().body, wm.ball().pos);
+  if (c.probability < kMinCatchProbability) return std::nullopt;
+  mem.last_catch_attempt = g.cycles_sensed();
+  events.push_back("catch time " + std::to_string(g.time()));
+  return cmd::catch_ball(c.dir);
+}
+
 std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
                                             GoalieMemory& mem, std::vector<std::string>& events) {
   const auto& g = wm.game();
@@ -232,21 +259,9 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
   const Vec2 ball = wm.ball().pos;
   const long now = g.cycles_sensed();
 
-  CatchSituation cs;
-  cs.play_on = g.play_mode().kind == PlayModeKind::kPlayOn;
-  cs.ball = ball;
-  cs.cycles_since_catch = static_cast<int>(std::min<long>(now - mem.last_catch_attempt, 1000));
-  cs.last_kicker = mem.last_kicker;
-  cs.kicker_before_last = mem.kicker_before_last;
+  const CatchSituation cs = catch_situation(wm, mem);
   const bool may_catch = catch_allowed(sp, cs, 0.3);
-  if (may_catch && wm.ball().age <= 1) {
-    const CatchChance c = best_catch(sp, type, self.pos, self.body, ball);
-    if (c.probability >= kMinCatchProbability) {
-      mem.last_catch_attempt = now;
-      events.push_back("catch time " + std::to_string(g.time()));
-      return cmd::catch_ball(c.dir);
-    }
-  }
+  if (auto c = goalie_catch(wm, mem, events)) return c;
   if (wm.ball_kickable()) {
     // Not catchable (outside the area, a back pass, the ban): clear it high and wide, in one
     // kick. Planned afresh every cycle, a three-kick clearance kept preparing: its first kicks

@@ -61,6 +61,11 @@ physics::InterceptResult catch_intercept(const rcss::ServerParams& sp, const rcs
                                          const physics::PlayerState& self, const std::vector<Vec2>& path,
                                          const CatchSituation& cs);
 
+// The catch, when the ball is within his catch reach at kMinCatchProbability or more and the rules
+// allow it (inside our area, no ban, no back pass); records the attempt in `mem`.
+std::optional<rcss::Command> goalie_catch(const world::WorldModel& wm, GoalieMemory& mem,
+                                          std::vector<std::string>& events);
+
 // The goalie's command in play_on.
 std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
                                             GoalieMemory& mem, std::vector<std::string>& events);

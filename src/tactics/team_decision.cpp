@@ -278,6 +278,14 @@ std::optional<rcss::Command> TeamDecision::goalie_play(const world::WorldModel& 
   const auto& g = wm.game();
   if (g.our_set_play() && in_our_penalty_area(wm.ball().pos, 0.0))  // goal kick or caught ball
     return goalie_with_ball(wm, goalie_mem_, mode_start_cycle_);
+  // The ball at his feet in play and no catch: the chain search's kick (no dribble, no hold),
+  // as every other kick of ours. His fixed one-kick clearance to the wing (3.0 m a cycle asked,
+  // 0.8-2.5 given from where the ball lay) went to them 38 % of the time, and 1.25 goals a
+  // match followed (s17a, 4 matches).
+  if (wm.ball_kickable() && g.play_mode().kind == PlayModeKind::kPlayOn) {
+    if (auto c = goalie_catch(wm, goalie_mem_, events_)) return c;
+    return on_ball(wm, true);
+  }
   return goalie_play_on(wm, situation_, goalie_mem_, events_);
 }
 

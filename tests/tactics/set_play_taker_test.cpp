@@ -150,6 +150,39 @@ TEST(GoalieDecision, NoCatchOfAHeardTeammatePass) {
   EXPECT_FALSE(has(decision.decide(wm), rcss::CommandKind::kCatch));
 }
 
+// A teammate's pass at his feet in play (no catch: a back pass) with two of theirs on the way
+// to the wing: the chain search's kick, to the free teammate on the other side, not the fixed
+// one-kick clearance at the wing (it went to them 38 % of the time, s17a).
+TEST(GoalieDecision, ABallHeMayNotCatchIsKickedByTheSearch) {
+  const geom::Vec2 me(-48.0, 2.0);
+  world::WorldModel wm("Parallax");
+  wm.game().set_goalie(true);
+  wm.on_message(parse("(init l 1 play_on)"));
+  TeamDecision decision(FormationSet::builtin());
+  const std::vector<test::SeenPlayer> seen{{"Parallax", 3, {-36.0, -14.0}},
+                                           {"Other", 9, {-43.0, 9.0}},
+                                           {"Other", 10, {-38.0, 14.0}}};
+  wm.on_message(parse(sb(1)));
+  wm.on_message(parse(test::add_players(make_see(1, me, 0.0, me + geom::Vec2(15.0, 5.0)), me, 0.0, seen)));
+  decision.decide(wm);
+  decision.take_events();
+  wm.on_message(parse(sb(2)));
+  wm.hear_pass(1);
+  wm.on_message(parse(test::add_players(make_see(2, me, 0.0, me + geom::Vec2(0.6, -0.2)), me, 0.0, seen)));
+  ASSERT_TRUE(wm.ball_kickable());
+  const auto cmds = decision.decide(wm);
+  EXPECT_TRUE(has(cmds, rcss::CommandKind::kKick)) << cmds.front().text;
+  std::string onball;
+  for (const auto& e : decision.take_events())
+    if (e.find("onball") != std::string::npos) onball = e;
+  ASSERT_FALSE(onball.empty()) << "no on-ball search";
+  double tx = 0, ty = 0;
+  const auto at = onball.find(" to (");
+  ASSERT_NE(at, std::string::npos) << onball;
+  ASSERT_EQ(std::sscanf(onball.c_str() + at, " to (%lf %lf)", &tx, &ty), 2) << onball;
+  EXPECT_LT(ty, 0.0) << onball;  // away from their two men, not at the wing (y = +32)
+}
+
 // Kicks of his goal kick from a ball at `offset` from him (he faces +x) until it leaves him;
 // the ball's speed then.
 double goal_kick(const geom::Vec2& offset, int* kicks, std::mt19937* rng) {
