@@ -92,7 +92,10 @@ ChainResult search_chain(const RaceField& field, const HolderState& root, const 
   int best = -1;
   for (int i = 0; i < static_cast<int>(nodes.size()); ++i) {
     if (nodes[static_cast<std::size_t>(i)].parent >= 0) continue;
-    if (best < 0 || nodes[static_cast<std::size_t>(i)].backed > nodes[static_cast<std::size_t>(best)].backed) best = i;
+    const Node& n = nodes[static_cast<std::size_t>(i)];
+    auto& kb = res.best_by_kind[static_cast<std::size_t>(n.action.kind)];
+    if (n.backed > kb.value) kb = {n.action.chance, n.backed};
+    if (best < 0 || n.backed > nodes[static_cast<std::size_t>(best)].backed) best = i;
   }
   res.value = nodes[static_cast<std::size_t>(best)].backed;
   for (int i = best; i >= 0; i = nodes[static_cast<std::size_t>(i)].best_child)

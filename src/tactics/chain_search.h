@@ -5,6 +5,7 @@
 // keeping it and its best next action, so each first action is judged by what it leads to.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "tactics/on_ball_actions.h"
@@ -32,6 +33,12 @@ struct ChainResult {
   double value = -1e9;              // the first action's backed-up value
   int evaluated = 0;                // actions simulated
   int expansions = 0;               // states expanded beyond the first level
+  // The best first action of each kind (by backed-up value; `chance` < 0: none of that kind), for
+  // the decision log: what a weak choice was chosen over.
+  struct KindBest {
+    double chance = -1.0, value = -1e9;
+  };
+  std::array<KindBest, kOnBallKinds> best_by_kind{};
 };
 
 ChainResult search_chain(const RaceField& field, const HolderState& root, const ChainOptions& opt = {});

@@ -136,6 +136,23 @@ std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Si
                 g.time(), on_ball_kind_name(a.kind), a.target.x(), a.target.y(), a.speed, a.kicks, a.chance,
                 c.search.value, c.search.chain.size(), c.search.evaluated);
   c.summary = buf;
+  // A weak choice: what it beat, and the nearest opponent as the race saw him.
+  if (a.chance < 0.5) {
+    for (int k = 0; k < kOnBallKinds; ++k) {
+      const auto& kb = c.search.best_by_kind[static_cast<std::size_t>(k)];
+      if (kb.chance < 0.0) continue;
+      std::snprintf(buf, sizeof buf, " %s %.2f %.1f", on_ball_kind_name(static_cast<OnBallKind>(k)), kb.chance, kb.value);
+      c.summary += buf;
+    }
+    const RacePlayer* near = nullptr;
+    for (const auto& p : field.players)
+      if (!p.teammate && (!near || geom::dist(p.pos, root.ball) < geom::dist(near->pos, root.ball))) near = &p;
+    if (near) {
+      std::snprintf(buf, sizeof buf, " nearest opp %d at %.1f region %.1f", near->unum, geom::dist(near->pos, root.ball),
+                    near->uncertainty);
+      c.summary += buf;
+    }
+  }
   return c;
 }
 

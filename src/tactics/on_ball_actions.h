@@ -14,6 +14,7 @@
 namespace parallax::tactics {
 
 enum class OnBallKind { kPass, kThrough, kSpace, kDribble, kShot, kHold };
+inline constexpr int kOnBallKinds = 6;
 const char* on_ball_kind_name(OnBallKind k);
 
 // Who has the ball and how he can kick it.
