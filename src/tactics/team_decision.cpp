@@ -138,7 +138,14 @@ std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) {
   ball.pos = b;
   ball.vel = wm.ball().vel;
   const double max_rand = physics::tackle_max_rand(sp, g.self_type(), me, ball);
-  const TackleAim aim = aim_tackle(race_field(wm, run_profiles_), 0, me, ball, max_rand);
+  const RaceField field = race_field(wm, run_profiles_);
+  const TackleAim aim = aim_tackle(field, 0, me, ball, max_rand);
+  // Said like a pass (choose_say): the teammate the race gives it to, else our goalie, who must
+  // not catch it (a back pass).
+  const int next = aim.outcome.next_holder;
+  const bool to_mate = next > 0 && next < static_cast<int>(field.players.size()) &&
+                       field.players[static_cast<std::size_t>(next)].teammate && field.players[static_cast<std::size_t>(next)].unum > 0;
+  pass_receiver_ = to_mate ? field.players[static_cast<std::size_t>(next)].unum : 1;
   char buf[160];
   std::snprintf(buf, sizeof buf, "tackle time %d angle %.0f fail %.2f speed %.2f chance %.2f value %.1f", g.time(),
                 aim.angle, fail, aim.vel.norm(), aim.outcome.chance, aim.outcome.value);
@@ -497,13 +504,16 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
                              : task == ModeTask::kTheirRestart ? Kicker::kOpponent : Kicker::kNone;
     if (goalie_mem_.last_kicker != Kicker::kSelf || restarter != Kicker::kTeammate) goalie_mem_.last_kicker = restarter;
     goalie_mem_.kicker_before_last = Kicker::kNone;
+  } else if (wm.heard_pass_receiver(0)) {
+    // A teammate says he has just passed or tackled: his kick, whether we saw it or not, and
+    // before what we see now (the attacker he tackled the ball off is still beside it).
+    if (goalie_mem_.last_kicker != Kicker::kTeammate) {
+      goalie_mem_.kicker_before_last = goalie_mem_.last_kicker;
+      goalie_mem_.last_kicker = Kicker::kTeammate;
+    }
   } else if (const Kicker k = ball_toucher(wm); k != Kicker::kNone && k != goalie_mem_.last_kicker) {
     goalie_mem_.kicker_before_last = goalie_mem_.last_kicker;
     goalie_mem_.last_kicker = k;
-  } else if (wm.heard_pass_receiver(0) && goalie_mem_.last_kicker != Kicker::kTeammate) {
-    // A teammate says he has just passed: his kick, whether we saw it or not.
-    goalie_mem_.kicker_before_last = goalie_mem_.last_kicker;
-    goalie_mem_.last_kicker = Kicker::kTeammate;
   }
   reserve_.update(wm.self().stamina, g.server().stamina_max);
   std::vector<rcss::Command> out;

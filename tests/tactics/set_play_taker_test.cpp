@@ -150,6 +150,25 @@ TEST(GoalieDecision, NoCatchOfAHeardTeammatePass) {
   EXPECT_FALSE(has(decision.decide(wm), rcss::CommandKind::kCatch));
 }
 
+// Our defender's tackle off their attacker, said like a pass, with the attacker still beside the
+// ball when it reaches the goalie: a teammate's kick (the back-pass rule counts tackles), no
+// catch. Judged by who stood nearest, it had been the attacker's: 7 of 8 back passes in s17a.
+TEST(GoalieDecision, NoCatchAfterATeammateSaysHisTackle) {
+  const geom::Vec2 me(-48.0, 2.0);
+  world::WorldModel wm("Parallax");
+  wm.game().set_goalie(true);
+  wm.on_message(parse("(init l 1 play_on)"));
+  TeamDecision decision(FormationSet::builtin());
+  wm.on_message(parse(sb(1)));
+  wm.on_message(parse(make_see(1, me, 0.0, me + geom::Vec2(15.0, 5.0))));
+  decision.decide(wm);
+  wm.on_message(parse(sb(2)));
+  wm.hear_pass(1);
+  const std::vector<test::SeenPlayer> attacker{{"Other", 9, me + geom::Vec2(1.6, 0.6)}};
+  wm.on_message(parse(test::add_players(make_see(2, me, 0.0, me + geom::Vec2(0.8, 0.2)), me, 0.0, attacker)));
+  EXPECT_FALSE(has(decision.decide(wm), rcss::CommandKind::kCatch));
+}
+
 // A teammate's pass at his feet in play (no catch: a back pass) with two of theirs on the way
 // to the wing: the chain search's kick, to the free teammate on the other side, not the fixed
 // one-kick clearance at the wing (it went to them 38 % of the time, s17a).
