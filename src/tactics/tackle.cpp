@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "geom/angle.h"
 #include "physics/ball_model.h"
 
 namespace parallax::tactics {
@@ -34,6 +35,22 @@ TackleAim aim_tackle(const RaceField& field_in, int tackler, const physics::Play
     }
   }
   return best;
+}
+
+bool tackle_may_be_charged(const Vec2& tackler, const Vec2& ball, const Vec2& opp, std::optional<double> opp_body,
+                           double opp_kickable, double sizes, double margin) {
+  if (geom::dist(opp, ball) > opp_kickable + margin) return false;  // not his ball
+  const Vec2 to_ball = ball - tackler;
+  const Vec2 rel = opp - tackler;
+  if (rel.squaredNorm() > to_ball.squaredNorm()) return false;  // beyond the ball
+  const double len = to_ball.norm();
+  if (len < 1e-9) return false;
+  const Vec2 u = to_ball / len;
+  const double along = rel.dot(u);
+  const double side = std::fabs(rel.x() * u.y() - rel.y() * u.x());
+  if (along < -margin || side > sizes + margin) return false;
+  if (!opp_body) return true;
+  return std::fabs(geom::angle_diff_deg(*opp_body, geom::dir_deg(to_ball))) <= 90.0;
 }
 
 bool deflect_pass(double fail, const Vec2& ball, double ball_speed, bool they_win_ball) {

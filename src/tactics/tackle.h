@@ -6,6 +6,8 @@
 // as a goal against.
 #pragma once
 
+#include <optional>
+
 #include "physics/state.h"
 #include "rcss/params.h"
 #include "tactics/on_ball_actions.h"
@@ -32,5 +34,15 @@ TackleAim aim_tackle(const RaceField& field, int tackler, const physics::PlayerS
 inline constexpr double kDeflectMaxFail = 0.25;
 inline constexpr double kDeflectMinSpeed = 0.5;
 bool deflect_pass(double fail, const Vec2& ball, double ball_speed, bool they_win_ball);
+
+// Whether the referee may charge our tackle as a foul (rcssserver Referee::checkFoul, called with
+// foul_detect_probability): an opponent with the ball in his kickable area who dashed this cycle
+// stands between tackler and ball, nearer than the ball, in front along the line to it within
+// both players' sizes, his body within 90 degrees of that line (we tackle through his back).
+// His dash and, when unknown, his body are taken as the worst case; `margin` widens the band for
+// our estimate's error. In our penalty area the charge is an indirect free kick there: 4 of the 7
+// such fouls in 20 matches (s17a, s17b) were followed by a goal.
+bool tackle_may_be_charged(const Vec2& tackler, const Vec2& ball, const Vec2& opp, std::optional<double> opp_body,
+                           double opp_kickable, double sizes, double margin);
 
 }  // namespace parallax::tactics

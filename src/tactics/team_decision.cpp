@@ -132,6 +132,18 @@ std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) {
     // In our third an opponent on the ball is about to shoot: a riskier tackle is worth it.
     const double max_fail = b.x() < -17.5 ? 0.4 : 0.3;
     if (fail > max_fail) return std::nullopt;
+    // Through an attacker's back in our area: a charged foul is their indirect free kick there.
+    if (in_our_penalty_area(b, 1.0)) {
+      for (const auto& o : wm.opponents()) {
+        if (o.age > 2) continue;
+        const std::optional<double> body = o.body_age <= 2 ? o.body : std::nullopt;
+        if (tackle_may_be_charged(me.pos, b, o.pos, body, opponent_type(wm, o.unum).kickable_area(sp),
+                                  2.0 * sp.player_size, 0.3)) {
+          events_.push_back("tackle time " + std::to_string(g.time()) + " withheld: foul risk");
+          return std::nullopt;
+        }
+      }
+    }
   }
   // Aimed like a kick: the direction whose ball the race gives the best outcome.
   physics::BallState ball;

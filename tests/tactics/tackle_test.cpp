@@ -170,3 +170,29 @@ TEST(Tackle, TacklesTheirCrossGoingByButNotABallWeWin) {
 
 }  // namespace
 }  // namespace parallax::tactics
+
+namespace parallax::tactics {
+namespace {
+
+// rcssserver Referee::checkFoul: the charge needs an opponent on the ball between tackler and
+// ball, within both players' sizes of the line, his body turned away from us (within 90 degrees
+// of the tackler-to-ball direction).
+TEST(TackleFoul, ThroughHisBackIsChargedBesideOrInFrontOfHimNot) {
+  const Vec2 me(-45.0, 0.0), ball(-43.0, 0.0);
+  const double kick = 1.085, sizes = 0.6, margin = 0.3;
+  // He stands between us and the ball, running away from us (body 0, as the line): a foul risk.
+  EXPECT_TRUE(tackle_may_be_charged(me, ball, {-43.8, 0.1}, 0.0, kick, sizes, margin));
+  // His body unknown: the worst case.
+  EXPECT_TRUE(tackle_may_be_charged(me, ball, {-43.8, 0.1}, std::nullopt, kick, sizes, margin));
+  // Facing us (body 180): no charge.
+  EXPECT_FALSE(tackle_may_be_charged(me, ball, {-43.8, 0.1}, 180.0, kick, sizes, margin));
+  // Beside the line by more than the sizes: no charge.
+  EXPECT_FALSE(tackle_may_be_charged(me, ball, {-43.5, 1.2}, 0.0, kick, sizes, margin));
+  // Beyond the ball: no charge.
+  EXPECT_FALSE(tackle_may_be_charged(me, ball, {-42.3, 0.0}, 0.0, kick, sizes, margin));
+  // Not at the ball (beyond his kickable area): no charge.
+  EXPECT_FALSE(tackle_may_be_charged({-48.0, 0.0}, ball, {-45.0, 0.1}, 0.0, kick, sizes, margin));
+}
+
+}  // namespace
+}  // namespace parallax::tactics
