@@ -32,6 +32,10 @@ constexpr int kEngageCycles = 2;
 constexpr double kFarLineY = 3.0;
 }  // namespace
 
+bool set_play_marks(DefenceTask task, bool no_offside) {
+  return task == DefenceTask::kMark || (no_offside && task == DefenceTask::kCover);
+}
+
 bool run_hard(const DefenceTarget& t, const Vec2& self) {
   if (!t.urgent) return false;
   if (t.task == DefenceTask::kPress) return true;

@@ -30,6 +30,13 @@ struct DefenceTarget {
 // kept our defenders at the recovery threshold (a dash of about 45, half speed) for a third of
 // the cycles with the ball in our part of the pitch.
 constexpr double kHardRunDistance = 3.0, kHardRunBack = 1.5;
+// At their restart, whether one of ours with a mark goes to it: always when his task is the mark;
+// also as the cover at a restart without offside (kick-in, corner), where the man waiting deep
+// behind our line is onside. At their kick-ins in our third, 15 goals in 10 matches (s17c) began
+// with a long kick down the line to a forward standing in our corner (-40 to -47, 24-30 m wide),
+// nobody of ours goal-side of him; our cover stood between taker and goal.
+bool set_play_marks(DefenceTask task, bool no_offside);
+
 bool run_hard(const DefenceTarget& t, const Vec2& self);
 
 // Where `unum` goes while defending, from the cycle's situation; `home` is his formation spot.

@@ -281,7 +281,9 @@ std::optional<rcss::Command> TeamDecision::their_set_play(const world::WorldMode
     int cycles = 0;
     teammates_ahead(&cycles);
     const DefenceTarget d = defence_target(situation_, g.unum(), formations_.role(g.unum()), target, ball, cycles);
-    if (d.task == DefenceTask::kMark && mark->opponent_index >= 0) target = d.pos;
+    const auto kind = g.play_mode().kind;
+    const bool no_offside = kind == PlayModeKind::kKickIn || kind == PlayModeKind::kCornerKick;
+    if (mark->opponent_index >= 0 && set_play_marks(d.task, no_offside)) target = keep_out_of_goal_area(mark->spot, target);
   }
   // Keep 9.15 m (plus a margin for our estimate) from the ball, and out of their penalty area at
   // their goal kick.

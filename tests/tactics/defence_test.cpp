@@ -195,3 +195,20 @@ TEST(DefenceTarget, OnlyThePressAndRealRunsGoAtFullEffort) {
 
 }  // namespace
 }  // namespace parallax::tactics
+
+namespace parallax::tactics {
+namespace {
+
+// At their restart a marker goes to his mark; at a kick-in or corner (no offside: the man behind
+// our line is onside) the cover does too, while the presser keeps to the taker.
+TEST(SetPlayMarks, TheCoverMarksWhereThereIsNoOffside) {
+  EXPECT_TRUE(set_play_marks(DefenceTask::kMark, false));
+  EXPECT_TRUE(set_play_marks(DefenceTask::kMark, true));
+  EXPECT_FALSE(set_play_marks(DefenceTask::kCover, false));
+  EXPECT_TRUE(set_play_marks(DefenceTask::kCover, true));
+  EXPECT_FALSE(set_play_marks(DefenceTask::kPress, true));
+  EXPECT_FALSE(set_play_marks(DefenceTask::kLine, true));
+}
+
+}  // namespace
+}  // namespace parallax::tactics
