@@ -23,6 +23,11 @@ constexpr double kMarginLossPerCycle = 0.15;
 // "receive" a 30 m pass at once (chance 1, worth the ball where it was); 32 of those 87 balls
 // went to them.
 constexpr int kMateMinStep = 2;
+// A kick of several kicks first moves the ball to a point round us; with our estimates' errors
+// that kick let the ball escape in 122 of 555 two-kick passes, clearances and through balls
+// (s17d: 1.29 m from us after it, 89 degrees off the aim, a median): the chance it works is
+// that much less.
+constexpr double kMultiKickEscape = 0.2;
 constexpr double kDribbleLead = 0.4;     // the dribbled ball ends this far ahead of us
 constexpr double kTackleExtra = 0.5;     // a dribble must also stay out of tackle range
 constexpr double kHoldCost = 2.0;        // what holding the ball a cycle gives away
@@ -111,6 +116,7 @@ OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallK
     // The longer the ball travels, the more the opponents' runs differ from the model's: less
     // margin for every cycle it takes.
     a.chance = margin_probability(margin - kMarginLossPerCycle * r.mate_cycle);
+    if (kicks > 1) a.chance *= 1.0 - kMultiKickEscape;
     a.next_holder = r.mate;
     a.cycles = r.mate_cycle;
     a.end = r.mate_ball;

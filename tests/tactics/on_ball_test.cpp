@@ -115,6 +115,23 @@ TEST(OnBall, ALongerBallWithTheSameMarginIsLessSure) {
   EXPECT_LT(long_pass.chance, short_pass.chance - 0.03);
 }
 
+TEST(OnBall, APassOfSeveralKicksIsLessSure) {
+  // The same open pass, in one kick from a well-placed ball and in two from a ball that gives
+  // one kick little: the first of two kicks let the ball escape in a fifth of our two-kick
+  // passes (s17d), so the two-kick pass is less sure.
+  Scene s(Vec2(0, 0));
+  const int m = s.mate(Vec2(12, 0), 9);
+  s.opp(Vec2(-30, -30), 4);
+  const OnBallAction one = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(12, 0), 2.0, m);
+  s.root.kick_accel = 0.8;
+  const OnBallAction two = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(12, 0), 2.0, m);
+  ASSERT_EQ(one.kicks, 1);
+  ASSERT_EQ(two.kicks, 2);
+  ASSERT_EQ(two.next_holder, m);
+  EXPECT_GT(one.chance, 0.9);
+  EXPECT_LT(two.chance, 0.81);
+}
+
 TEST(OnBall, AnUncertainOpponentMakesAMarginalPassUnsafe) {
   // An opponent 6.5 m off the lane: seen this cycle the pass is safe; unseen for a while (his
   // region 4 m wide) he may be nearer the lane, and the same pass is not.
