@@ -134,39 +134,44 @@ TEST(GoalieDecision, HoldsStillAfterACatchThenMovesInside) {
   EXPECT_TRUE(moved) << bodies[1] << " " << bodies[2];
 }
 
-// A teammate's pass the goalie only heard of (he did not see the kick): no catch.
-TEST(GoalieDecision, NoCatchOfAHeardTeammatePass) {
+// The goalie at (-48, 2) in play_on, facing +x: the ball seen 15 m out, then a teammate's pass
+// heard of (he did not see the kick) and the ball at `at` from him, `others` seen both cycles.
+struct AfterHeardPass {
+  std::vector<rcss::Command> cmds;
+  std::vector<std::string> events;
+  bool kickable = false;
+};
+AfterHeardPass goalie_after_heard_pass(const geom::Vec2& at, const std::vector<test::SeenPlayer>& others) {
   const geom::Vec2 me(-48.0, 2.0);
   world::WorldModel wm("Parallax");
   wm.game().set_goalie(true);
   wm.on_message(parse("(init l 1 play_on)"));
   TeamDecision decision(FormationSet::builtin());
   wm.on_message(parse(sb(1)));
-  wm.on_message(parse(make_see(1, me, 0.0, me + geom::Vec2(15.0, 5.0))));
+  wm.on_message(parse(test::add_players(make_see(1, me, 0.0, me + geom::Vec2(15.0, 5.0)), me, 0.0, others)));
   decision.decide(wm);
+  decision.take_events();
   wm.on_message(parse(sb(2)));
   wm.hear_pass(1);
-  wm.on_message(parse(make_see(2, me, 0.0, me + geom::Vec2(0.8, 0.2))));
-  EXPECT_FALSE(has(decision.decide(wm), rcss::CommandKind::kCatch));
+  wm.on_message(parse(test::add_players(make_see(2, me, 0.0, me + at), me, 0.0, others)));
+  AfterHeardPass r;
+  r.kickable = wm.ball_kickable();
+  r.cmds = decision.decide(wm);
+  r.events = decision.take_events();
+  return r;
+}
+
+// A teammate's pass the goalie only heard of: no catch.
+TEST(GoalieDecision, NoCatchOfAHeardTeammatePass) {
+  EXPECT_FALSE(has(goalie_after_heard_pass({0.8, 0.2}, {}).cmds, rcss::CommandKind::kCatch));
 }
 
 // Our defender's tackle off their attacker, said like a pass, with the attacker still beside the
 // ball when it reaches the goalie: a teammate's kick (the back-pass rule counts tackles), no
 // catch. Judged by who stood nearest, it had been the attacker's: 7 of 8 back passes in s17a.
 TEST(GoalieDecision, NoCatchAfterATeammateSaysHisTackle) {
-  const geom::Vec2 me(-48.0, 2.0);
-  world::WorldModel wm("Parallax");
-  wm.game().set_goalie(true);
-  wm.on_message(parse("(init l 1 play_on)"));
-  TeamDecision decision(FormationSet::builtin());
-  wm.on_message(parse(sb(1)));
-  wm.on_message(parse(make_see(1, me, 0.0, me + geom::Vec2(15.0, 5.0))));
-  decision.decide(wm);
-  wm.on_message(parse(sb(2)));
-  wm.hear_pass(1);
-  const std::vector<test::SeenPlayer> attacker{{"Other", 9, me + geom::Vec2(1.6, 0.6)}};
-  wm.on_message(parse(test::add_players(make_see(2, me, 0.0, me + geom::Vec2(0.8, 0.2)), me, 0.0, attacker)));
-  EXPECT_FALSE(has(decision.decide(wm), rcss::CommandKind::kCatch));
+  const std::vector<test::SeenPlayer> attacker{{"Other", 9, {-46.4, 2.6}}};
+  EXPECT_FALSE(has(goalie_after_heard_pass({0.8, 0.2}, attacker).cmds, rcss::CommandKind::kCatch));
 }
 
 // Our tackle off their man: said (tackle_won, with the receiver) the cycle after, only when the
@@ -210,26 +215,14 @@ TEST(TackleSaid, OnlyATackleSeenToMoveTheBallIsSaid) {
 // to the wing: the chain search's kick, to the free teammate on the other side, not the fixed
 // one-kick clearance at the wing (it went to them 38 % of the time, s17a).
 TEST(GoalieDecision, ABallHeMayNotCatchIsKickedByTheSearch) {
-  const geom::Vec2 me(-48.0, 2.0);
-  world::WorldModel wm("Parallax");
-  wm.game().set_goalie(true);
-  wm.on_message(parse("(init l 1 play_on)"));
-  TeamDecision decision(FormationSet::builtin());
   const std::vector<test::SeenPlayer> seen{{"Parallax", 3, {-36.0, -14.0}},
                                            {"Other", 9, {-43.0, 9.0}},
                                            {"Other", 10, {-38.0, 14.0}}};
-  wm.on_message(parse(sb(1)));
-  wm.on_message(parse(test::add_players(make_see(1, me, 0.0, me + geom::Vec2(15.0, 5.0)), me, 0.0, seen)));
-  decision.decide(wm);
-  decision.take_events();
-  wm.on_message(parse(sb(2)));
-  wm.hear_pass(1);
-  wm.on_message(parse(test::add_players(make_see(2, me, 0.0, me + geom::Vec2(0.6, -0.2)), me, 0.0, seen)));
-  ASSERT_TRUE(wm.ball_kickable());
-  const auto cmds = decision.decide(wm);
-  EXPECT_TRUE(has(cmds, rcss::CommandKind::kKick)) << cmds.front().text;
+  const AfterHeardPass r = goalie_after_heard_pass({0.6, -0.2}, seen);
+  ASSERT_TRUE(r.kickable);
+  EXPECT_TRUE(has(r.cmds, rcss::CommandKind::kKick)) << r.cmds.front().text;
   std::string onball;
-  for (const auto& e : decision.take_events())
+  for (const auto& e : r.events)
     if (e.find("onball") != std::string::npos) onball = e;
   ASSERT_FALSE(onball.empty()) << "no on-ball search";
   double tx = 0, ty = 0;
