@@ -47,7 +47,7 @@ std::vector<rcss::Command> PlayerAgent::decide() {
                                 : rcss::cmd::attentionto_off());
       attention_ = target;
     }
-    if (const auto text = comm::choose_say(world_, decision_.pass_receiver(), decision_.tackle_won()))
+    if (const auto text = comm::choose_say(world_, decision_.pass_receiver()))
       if (auto say = rcss::cmd::say(*text, static_cast<std::size_t>(world_.game().server().say_msg_size)))
         cmds.push_back(*say);
   }

@@ -33,7 +33,7 @@ bool speaking_mode(const world::WorldModel& wm) {
 }
 }  // namespace
 
-std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_receiver, bool tackled) {
+std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_receiver) {
   if (!speaking_mode(wm) || !wm.self().localized) return std::nullopt;
   const int max_len = wm.game().server().say_msg_size;
   const int me = wm.game().unum();
@@ -42,9 +42,10 @@ std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_rece
   // Our tackle is a kick for the back-pass rule (rcssserver CatchRef::tackleTaken): said with the
   // receiver, so that our goalie does not catch the ball it sends him. 7 of the 8 back passes
   // called on us in 10 matches (s17a) were his catch after our tackle off an attacker, the tackler
-  // 1-2 m from the ball (beyond the reach he judges touches by) and his tackle unseen. Said the
-  // cycle after, once the ball is seen to have moved: a failed tackle said at once had made him
-  // refuse to catch their next shot.
+  // 1-2 m from the ball (beyond the reach he judges touches by) and his tackle unseen. Said at
+  // once: 0 back passes in 20 matches (s17c, s17d). Said only the cycle after, once seen to have
+  // moved the ball: 9 in 20 (s17e, s17f), some caught 1-2 cycles after the tackle.
+  const bool tackled = wm.tackled_now();
   const bool kicked = (wm.kicked_now() && wm.ball_kickable()) || tackled;
   // Seen this cycle or the last (a normal view sees every other cycle): still as good as ours.
   // Said by the nearest, and by anyone who sees it when nobody has told us of it for
@@ -57,7 +58,8 @@ std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_rece
     b.pos = next.pos;
     b.vel = next.vel;
     // Our kick adds the server's kick noise (kick_rand, a few cm a cycle) to what we know.
-    b.sigma_class = ball_sigma_class(ball.pos_sigma + (wm.kicked_now() ? 0.1 : 0.0));
+    // A tackle's push is not in the estimate (it may fail): the report says so.
+    b.sigma_class = tackled ? 3 : ball_sigma_class(ball.pos_sigma + (kicked ? 0.1 : 0.0));
     if (kicked && pass_receiver > 0 && pass_receiver != me) {
       b.pass_receiver = pass_receiver;
     } else {

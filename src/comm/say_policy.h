@@ -17,9 +17,8 @@
 namespace parallax::comm {
 
 // This cycle's message, after the commands are known to the world model (on_commands_sent):
-// `pass_receiver` is the teammate a pass kicked this cycle goes to (0: none); `tackled` says that
-// our tackle of the last cycle moved the ball (said like a pass, with `pass_receiver`).
-std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_receiver, bool tackled = false);
+// `pass_receiver` is the teammate a pass kicked this cycle goes to (0: none).
+std::optional<std::string> choose_say(const world::WorldModel& wm, int pass_receiver);
 
 // The teammate to attend to: the nearest to the ball other than us (he says the ball); when we
 // are nearest, the second nearest. With the ball neither seen nor told of for 2 cycles, every

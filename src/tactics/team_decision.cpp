@@ -47,8 +47,6 @@ constexpr int kAnnouncedLead = 2;
 constexpr int kPasserStandDown = 15;
 // The kick skill plans at most three kicks to give the ball its velocity.
 constexpr int kMaxKicks = 3;
-// A ball whose velocity differs from its untackled one by this much (m a cycle) was tackled.
-constexpr double kTackleSeenChange = 0.5;
 // Positioning far from the spot dashes at this many times a cycle's recovery (76 for the
 // default type); a spot within this share of the distance to the ball counts as reached.
 constexpr double kPositionPowerPerInc = 1.7;
@@ -154,14 +152,12 @@ std::optional<rcss::Command> TeamDecision::tackle(const world::WorldModel& wm) {
   const double max_rand = physics::tackle_max_rand(sp, g.self_type(), me, ball);
   const RaceField field = race_field(wm, run_profiles_);
   const TackleAim aim = aim_tackle(field, 0, me, ball, max_rand);
-  // Said like a pass next cycle if it moved the ball (choose_say): to the teammate the race gives
-  // it to, else to our goalie, who must not catch it (a back pass).
+  // Said like a pass (choose_say): the teammate the race gives it to, else our goalie, who must
+  // not catch it (a back pass).
   const int next = aim.outcome.next_holder;
   const bool to_mate = next > 0 && next < static_cast<int>(field.players.size()) &&
                        field.players[static_cast<std::size_t>(next)].teammate && field.players[static_cast<std::size_t>(next)].unum > 0;
-  tackle_receiver_ = to_mate ? field.players[static_cast<std::size_t>(next)].unum : 1;
-  tackle_cycle_ = g.cycles_sensed();
-  untackled_vel_ = wm.ball().vel * sp.ball_decay;
+  pass_receiver_ = to_mate ? field.players[static_cast<std::size_t>(next)].unum : 1;
   char buf[160];
   std::snprintf(buf, sizeof buf, "tackle time %d angle %.0f fail %.2f speed %.2f chance %.2f value %.1f", g.time(),
                 aim.angle, fail, aim.vel.norm(), aim.outcome.chance, aim.outcome.value);
@@ -512,10 +508,6 @@ std::vector<rcss::Command> TeamDecision::decide(const world::WorldModel& wm) {
   const Situation before = std::move(situation_);
   situation_ = build_situation(wm, formations_, &before);
   pass_receiver_ = 0;
-  // Our tackle of the last cycle, won when the ball seen now moves otherwise than it would have.
-  tackle_won_ = g.cycles_sensed() == tackle_cycle_ + 1 && wm.ball().age == 0 &&
-                geom::dist(wm.ball().vel, untackled_vel_) > kTackleSeenChange;
-  if (tackle_won_) pass_receiver_ = tackle_receiver_;
   heard_receiver_ = wm.heard_pass_receiver(kPasserStandDown).value_or(0);
   remember_passer(wm);
   if (g.play_mode().kind != PlayModeKind::kPlayOn) {

@@ -29,8 +29,6 @@ class TeamDecision {
   std::vector<std::string> take_events() { return std::move(events_); }
   // The teammate this cycle's kick passes to (0: no pass kicked this cycle), for the say.
   int pass_receiver() const { return pass_receiver_; }
-  // Our tackle of the last cycle moved the ball (seen now): say it like a pass to pass_receiver().
-  bool tackle_won() const { return tackle_won_; }
 
  private:
   std::optional<rcss::Command> body_command(const world::WorldModel& wm);
@@ -72,12 +70,6 @@ class TeamDecision {
     int receiver = 0;  // unum of the pass's receiver, 0 for none
   };
   int pass_receiver_ = 0;
-  // Our last tackle: when, the race's receiver (else our goalie) and the ball's velocity it would
-  // have had without it.
-  long tackle_cycle_ = -10;
-  int tackle_receiver_ = 0;
-  Vec2 untackled_vel_ = Vec2::Zero();
-  bool tackle_won_ = false;
   int heard_receiver_ = 0;
   DefenceTask last_defence_task_ = DefenceTask::kZone;  // for the log: the task last logged
   int last_marked_ = -1;  // the receiver of a teammate's pass we heard of lately (0: none)

@@ -115,8 +115,10 @@ void WorldModel::on_commands_sent(const std::vector<rcss::Command>& cmds) {
   sent_turn_.reset();
   sent_neck_.reset();
   sent_kick_ = false;
+  sent_tackle_ = false;
   sent_kick_accel_.reset();
   for (const auto& c : cmds) {
+    if (c.kind == rcss::CommandKind::kTackle) sent_tackle_ = true;
     if (c.kind != rcss::CommandKind::kTurn && c.kind != rcss::CommandKind::kTurnNeck &&
         c.kind != rcss::CommandKind::kKick)
       continue;
@@ -239,6 +241,7 @@ void WorldModel::on_sense_body(const rcss::SenseBodyMsg& sb) {
   sent_turn_.reset();
   sent_neck_.reset();
   sent_kick_ = false;
+  sent_tackle_ = false;
   sent_kick_accel_.reset();
   refresh_public();
 }

@@ -51,6 +51,8 @@ class WorldModel {
   BallNext ball_next() const;
   // True when the commands sent this cycle include a kick.
   bool kicked_now() const { return sent_kick_; }
+  // A tackle sent this cycle (it may fail: the ball estimate is not moved by it).
+  bool tackled_now() const { return sent_tackle_; }
 
   const WorldModelConfig& config() const { return config_; }
   const GameState& game() const { return game_; }
@@ -127,6 +129,7 @@ class WorldModel {
   std::optional<rcss::SenseBodyMsg> last_sb_;
   std::optional<double> sent_turn_, sent_neck_;
   bool sent_kick_ = false;
+  bool sent_tackle_ = false;
   std::optional<Vec2> sent_kick_accel_;  // our kick's push, for the next ball prediction
   Vec2 last_disp_rel_{0, 0};  // this cycle's dead-reckoned displacement, head frame
   double disp_head_ = 0;      // head used for it

@@ -209,19 +209,22 @@ TEST(SayPolicy, AKickerSaysTheKickedBallAndItsReceiver) {
   EXPECT_LT(geom::dist(m->ball->pos, next.pos), 0.1);
 }
 
-// Our tackle is a kick for the back-pass rule: once the tackler sees that it moved the ball, he
-// says it like a pass, with the receiver, whether or not the ball is in his kickable area. Heard,
-// it is a teammate's kick.
-TEST(SayPolicy, ATacklerSaysHisWonTackleLikeAPass) {
+// Our tackle is a kick for the back-pass rule: the tackler says it like a pass, with the
+// receiver, whether or not the ball is in his kickable area, and with the largest error (the
+// tackle may fail, and its push is not in the estimate). Heard, it is a teammate's kick.
+TEST(SayPolicy, ATacklerSaysHisTackleLikeAPass) {
   WorldModel wm = seeing(4, {0, 0}, {1.6, 0});
   ASSERT_FALSE(wm.ball_kickable());
-  if (const auto before = choose_say(wm, 1, false)) {  // no tackle won, no receiver
+  if (const auto before = choose_say(wm, 1)) {  // no tackle, no receiver
     const auto d = decode(*before);
     EXPECT_FALSE(d && d->ball && d->ball->pass_receiver == 1);
   }
-  const auto m = decode(*choose_say(wm, 1, true));
+  wm.on_commands_sent({rcss::cmd::tackle(0, false)});
+  ASSERT_TRUE(wm.tackled_now());
+  const auto m = decode(*choose_say(wm, 1));
   ASSERT_TRUE(m && m->ball);
   EXPECT_EQ(m->ball->pass_receiver, 1);
+  EXPECT_EQ(m->ball->sigma_class, 3);
   WorldModel goalie = seeing(1, {-48, 0}, {-30, 0});
   const auto said = encode(*m->ball, 10);
   ASSERT_TRUE(said);

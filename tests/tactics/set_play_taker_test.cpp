@@ -174,43 +174,6 @@ TEST(GoalieDecision, NoCatchAfterATeammateSaysHisTackle) {
   EXPECT_FALSE(has(goalie_after_heard_pass({0.8, 0.2}, attacker).cmds, rcss::CommandKind::kCatch));
 }
 
-// Our tackle off their man: said (tackle_won, with the receiver) the cycle after, only when the
-// ball is seen to have moved; a failed tackle is not said (the goalie would refuse to catch the
-// next shot).
-bool tackle_then_see(const geom::Vec2& ball_after, bool* won, int* receiver) {
-  const geom::Vec2 me(-40.0, 0.0), ball(-38.5, 0.0);
-  world::WorldModel wm("Parallax");
-  wm.on_message(parse("(init l 4 play_on)"));
-  TeamDecision decision(FormationSet::builtin());
-  const std::vector<test::SeenPlayer> opp{{"Other", 9, {-37.9, 0.3}}};
-  int t = 1;
-  bool tackled = false;
-  for (; t <= 4 && !tackled; ++t) {
-    wm.on_message(parse(sb(t)));
-    wm.on_message(parse(test::add_players(make_see(t, me, 0.0, ball), me, 0.0, opp)));
-    const auto cmds = decision.decide(wm);
-    wm.on_commands_sent(cmds);
-    tackled = has(cmds, rcss::CommandKind::kTackle);
-  }
-  if (!tackled) return false;
-  wm.on_message(parse(sb(t)));
-  wm.on_message(parse(test::add_players(make_see(t, me, 0.0, ball_after), me, 0.0, opp)));
-  decision.decide(wm);
-  *won = decision.tackle_won();
-  *receiver = decision.pass_receiver();
-  return true;
-}
-
-TEST(TackleSaid, OnlyATackleSeenToMoveTheBallIsSaid) {
-  bool won = false;
-  int receiver = 0;
-  ASSERT_TRUE(tackle_then_see({-36.5, 0.0}, &won, &receiver));
-  EXPECT_TRUE(won);
-  EXPECT_GT(receiver, 0);
-  ASSERT_TRUE(tackle_then_see({-38.5, 0.0}, &won, &receiver));
-  EXPECT_FALSE(won);
-}
-
 // A teammate's pass at his feet in play (no catch: a back pass) with two of theirs on the way
 // to the wing: the chain search's kick, to the free teammate on the other side, not the fixed
 // one-kick clearance at the wing (it went to them 38 % of the time, s17a).
