@@ -92,6 +92,7 @@ class BaselineFilter final : public TrackFilter {
   }
   Vec2 pos() const override { return pos_; }
   Vec2 vel() const override { return vel_; }
+  double vel_sigma() const override { return 1.0; }  // B0 keeps no error
   double pos_sigma() const override { return 0.1 + 0.5 * since_seen_; }
   ConvexPolygon region() const override { return region_.translated(pos_ - last_seen_); }
 
@@ -213,7 +214,15 @@ class DenoiserFilter final : public TrackFilter {
     Moments mo = truncated_moments(domain, mu, Pxx, s.dir, false, &lik);
     if (!mo.ok) mo = truncated_moments(sector, mu, Pxx, s.dir, false, &lik);
     if (!mo.ok) {
+      // Nowhere near the prediction: kicked (or we had lost it). A ball seen a cycle or two ago
+      // moved from there to here: that step is its new velocity. Started at rest instead, a
+      // shot kicked from 3 m in front of our goalie, outside his cone, left him with no
+      // velocity, and the ball was out of his sight until it was in the goal.
+      const Vec2 before = p_anchor_;
+      const Matrix2d P0 = P_anchor_.block<2, 2>(0, 0);
+      const int k = k_;
       reset(s, m);
+      if (ball_ && !s.vel) velocity_from_step(before, P0, k, m);
       return;
     }
     // Moments of the joint: the displacement follows the position through their correlation.
@@ -283,9 +292,32 @@ class DenoiserFilter final : public TrackFilter {
   Vec2 pos() const override { return x_.head<2>(); }
   Vec2 vel() const override { return ball_ ? Vec2(x_.tail<2>()) : Vec2(x_.tail<2>() * decay_); }
   double pos_sigma() const override { return std::sqrt(std::max(0.0, 0.5 * P_.block<2, 2>(0, 0).trace())); }
+  double vel_sigma() const override {
+    const double v = std::sqrt(std::max(0.0, 0.5 * P_.block<2, 2>(2, 2).trace()));
+    return ball_ ? v : v * decay_;
+  }
   ConvexPolygon region() const override { return region_.translated(drift_); }
 
  private:
+  // After a reset on a ball seen `k` cycles after `from` (error `P0`): the velocity that carries
+  // it from there to here, with a kick at the first of those steps (p_k = p_0 + v (1 + .. +
+  // d^(k-1)), printed velocity v d^k). Two cycles leave the kick's cycle unknown: a wider error.
+  void velocity_from_step(const Vec2& from, const Matrix2d& P0, int k, const Motion& m) {
+    if (k < 1 || k > 2) return;
+    const double d = m.decay;
+    const double f = k == 1 ? d : d * d / (1.0 + d);
+    const Vec2 v = (x_.head<2>() - from) * f;
+    if (!finite(v) || v.norm() > m.speed_max * d + 0.3) return;  // no kick moves it that far
+    const Matrix2d Pp = P_.block<2, 2>(0, 0);
+    x_.tail<2>() = v;
+    P_.block<2, 2>(2, 2) = (Pp + P0) * f * f + Matrix2d::Identity() * (k == 1 ? 1e-4 : 0.09);
+    P_.block<2, 2>(0, 2) = Pp * f;
+    P_.block<2, 2>(2, 0) = Pp * f;
+    guard();
+    P_anchor_ = P_;
+    v_anchor_ = v;
+  }
+
   // The worst-case region after k_ cycles: the last region moved by the drift and grown by the
   // reach of k_ cycles (players) or by the movement noise, velocity error and kicks (ball).
   ConvexPolygon reach_region(const Motion& m) const {
@@ -310,6 +342,7 @@ class DenoiserFilter final : public TrackFilter {
   void anchor(const ConvexPolygon& r) {
     region_ = r.size() > 40 ? ConvexPolygon::hull(r.vertices()) : r;
     P_anchor_ = P_;
+    p_anchor_ = x_.head<2>();
     v_anchor_ = ball_ ? Vec2(x_.tail<2>()) : Vec2(x_.tail<2>() * decay_);
     drift_ = Vec2(0, 0);
     drift_gain_ = 1.0;
@@ -356,6 +389,7 @@ class DenoiserFilter final : public TrackFilter {
   Mat4 P_ = Mat4::Identity();
   Mat4 P_anchor_ = Mat4::Identity();
   ConvexPolygon region_;  // region at the last sighting
+  Vec2 p_anchor_{0, 0};   // the estimate then
   Vec2 v_anchor_{0, 0};   // post-decay velocity then
   Vec2 drift_{0, 0};      // drift of the velocity since then
   double drift_gain_ = 1.0;

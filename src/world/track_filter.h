@@ -76,6 +76,8 @@ class TrackFilter {
   virtual geom::Vec2 pos() const = 0;
   virtual geom::Vec2 vel() const = 0;  // post-decay velocity, as the server prints it
   virtual double pos_sigma() const = 0;
+  // 1-sigma error per axis of vel() (m/cycle).
+  virtual double vel_sigma() const = 0;
   virtual geom::ConvexPolygon region() const = 0;
 };
 

@@ -17,6 +17,9 @@ using geom::Vec2;
 namespace {
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
+// A ball velocity known within this (m/cycle, 1-sigma per axis) counts as measured.
+constexpr double kKnownVelSigma = 0.2;
+
 // An interval for a value the server truncated toward zero (head_angle, speed dir).
 AngleBand truncated(double printed) {
   if (printed > 0) return {printed + 0.5, 0.5};
@@ -363,7 +366,9 @@ void WorldModel::update_ball(const rcss::SeeMsg& see) {
   const Motion m = ball_motion();
   if (!ball_filter_) ball_filter_ = make_filter(config_.estimator, s, m);
   else ball_filter_->observe(s, m);
-  if (s.vel) ball_.vel_age = 0;
+  // Measured, or known as well from the step it made since the last sighting (a kick seen
+  // from close by, where the see prints no velocity).
+  if (s.vel || ball_filter_->vel_sigma() < kKnownVelSigma) ball_.vel_age = 0;
   ball_.age = 0;
   ball_.seen_dist = see.ball->rel.dist;
   ball_.seen_pos = s.centre();

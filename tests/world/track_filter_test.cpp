@@ -54,5 +54,43 @@ TEST(DenoiserPrior, SightingOverridesTheBodyPush) {
   EXPECT_TRUE(again.region().contains(f->pos()));
 }
 
+Motion ball_motion(bool kickable) {
+  Motion m;
+  m.ball = true;
+  m.decay = 0.94;
+  m.rand = 0.05;
+  m.kickable = kickable;
+  return m;
+}
+
+// A ball seen at `dist` m in global direction `dir` from the origin, as a close sense or a
+// sighting without dist_chg prints it (no velocity).
+Sighting ball_at(double dist, double dir) {
+  Sighting s;
+  s.dir = dir;
+  s.dir_halfwidth = 0.5;
+  s.band = invert_distance(dist, 0.1);
+  return s;
+}
+
+// A shot kicked beside the observer: at rest 2.9 m away, next cycle 2.56 m further on, seen
+// without a velocity both times. The step it made is its velocity (0.94 of it after the decay),
+// and the filter says it knows it; started at rest, the goalie had no shot to save.
+TEST(DenoiserBall, AKickSeenWithoutVelocityTakesTheStepsVelocity) {
+  const geom::Vec2 p0(2.9, 0.0), p1(2.9, -2.56);
+  auto f = make_filter(Estimator::kDenoiser, ball_at(p0.norm(), geom::dir_deg(p0)), ball_motion(true));
+  EXPECT_LT(f->vel().norm(), 1e-6);
+  f->predict(ball_motion(true));
+  f->observe(ball_at(p1.norm(), geom::dir_deg(p1)), ball_motion(true));
+  EXPECT_NEAR(f->vel().x(), 0.0, 0.1);
+  EXPECT_NEAR(f->vel().y(), -2.56 * 0.94, 0.1);
+  EXPECT_LT(f->vel_sigma(), 0.2);  // the world model counts it as measured (kKnownVelSigma)
+  // Without a sighting a cycle or two before, it does not.
+  auto g = make_filter(Estimator::kDenoiser, ball_at(p0.norm(), geom::dir_deg(p0)), ball_motion(true));
+  for (int k = 0; k < 4; ++k) g->predict(ball_motion(true));
+  g->observe(ball_at(p1.norm() + 6.0, geom::dir_deg(p1)), ball_motion(true));
+  EXPECT_GT(g->vel_sigma(), 0.2);
+}
+
 }  // namespace
 }  // namespace parallax::world
