@@ -63,6 +63,10 @@ rcss::Command goalie_move(const world::WorldModel& wm, const Vec2& target, doubl
                       : std::fabs(geom::angle_diff_deg(self.body, 90.0)) <= 90.0 ? 90.0
                                                                                  : -90.0;
   const double across = std::fabs(geom::angle_diff_deg(self.body, want));
+  // Told to face the other way (facing this way he cannot see the ball): he turns round first.
+  // Moving on as he faced, he had gone 3 to 6 cycles without seeing a ball dribbled across in
+  // front of our goal, and was beaten by the shot that followed (s18, 2 goals in one match).
+  if (facing != 0.0 && across > 90.0) return face(wm, self.pos + geom::polar(10.0, want));
   if (geom::dist(next, target) <= tol) {
     if (across > 12.0) return face(wm, self.pos + geom::polar(10.0, want));
     if (auto c = skills::stop(make_skill_context(wm))) return *c;

@@ -92,8 +92,11 @@ TEST(GoalieGuard, FacesAcrossTheGoalTheWayFromWhichHeSeesTheBall) {
   GoalieMemory mem;
   mem.guard_body = 90.0;
   mem.guard_turned = wm.game().cycles_sensed();
-  goalie_guard(wm, mem, std::nullopt);
+  const rcss::Command c = goalie_guard(wm, mem, std::nullopt);
   EXPECT_EQ(mem.guard_body, -90.0);
+  // And he turns round now, before he moves to the spot (moving on as he faced, he had lost
+  // such a ball for several cycles).
+  EXPECT_EQ(c.kind, rcss::CommandKind::kTurn) << c.text;
   // With the ball where facing +y sees it (30 degrees left of straight out), he keeps facing +y.
   const world::WorldModel wm2 = goalie_seeing(me, 90.0, geom::Vec2(-40.0, 9.0));
   GoalieMemory mem2;
