@@ -205,6 +205,15 @@ std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, Goali
   return kick_to(wm, target, speed, kicks);
 }
 
+bool goalie_goes_first(int mine, int theirs, int ours, bool going, bool by_hand) {
+  if (mine < 0 || (ours >= 0 && mine > ours)) return false;
+  // A lead of two cycles on them before he leaves his spot, except once going and by hand: a
+  // pass across our goal mouth went 2-3 m in front of him to a tap-in at the far post while he
+  // waited for that lead (s18a: 16 of 87 goals came after such passes).
+  const int lead = going || by_hand ? 0 : 2;
+  return theirs < 0 || mine + lead <= theirs;
+}
+
 physics::InterceptResult catch_intercept(const rcss::ServerParams& sp, const rcss::PlayerType& type,
                                          const physics::PlayerState& self, const std::vector<Vec2>& path,
                                          const CatchSituation& cs) {
@@ -323,13 +332,11 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
     // Once going he keeps on while no opponent is sooner (a chase dropped and taken up again
     // every other cycle left him turning between the ball and his spot).
     const bool going = mem.last_chase == now - 1;
-    const int lead = going ? 0 : 2;
     // With his hands he reaches farther: a ball crossing the area within his catch radius.
     const physics::InterceptResult hands = catch_intercept(sp, type, self_state(wm), s.table.path(), cs);
     const bool by_hand = hands.cycles >= 0 && (mine.cycles < 0 || hands.cycles < mine.cycles);
     const int my_cycles = by_hand ? hands.cycles : mine.cycles;
-    const bool first = my_cycles >= 0 && (s.their_cycles < 0 || my_cycles + lead <= s.their_cycles) &&
-                       (s.our_cycles < 0 || my_cycles <= s.our_cycles);
+    const bool first = goalie_goes_first(my_cycles, s.their_cycles, s.our_cycles, going, by_hand);
     const Vec2 at = by_hand ? hands.ball_pos : mine.ball_pos;
     if (first && by_hand) {
       if (!going)

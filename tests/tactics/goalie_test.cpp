@@ -106,6 +106,22 @@ TEST(GoalieGuard, FacesAcrossTheGoalTheWayFromWhichHeSeesTheBall) {
   EXPECT_EQ(mem2.guard_body, 90.0);
 }
 
+TEST(GoalieCatchRace, ByHandHeGoesWhenHeIsThereNoLaterThanThey) {
+  // A pass across the goal mouth he reaches by hand in 3 cycles, their forward at the far post
+  // in 3: he goes (waiting for a lead of two cycles, he had let such passes by to a tap-in).
+  EXPECT_TRUE(goalie_goes_first(3, 3, -1, false, true));
+  EXPECT_FALSE(goalie_goes_first(3, 2, -1, false, true));
+  // With his feet only he still wants two cycles on them before he leaves his spot.
+  EXPECT_FALSE(goalie_goes_first(3, 3, -1, false, false));
+  EXPECT_FALSE(goalie_goes_first(3, 4, -1, false, false));
+  EXPECT_TRUE(goalie_goes_first(3, 5, -1, false, false));
+  EXPECT_TRUE(goalie_goes_first(3, 3, -1, true, false));
+  // A teammate there sooner takes it; nobody of theirs on the way: his.
+  EXPECT_FALSE(goalie_goes_first(3, 9, 2, false, true));
+  EXPECT_TRUE(goalie_goes_first(3, -1, -1, false, false));
+  EXPECT_FALSE(goalie_goes_first(-1, -1, -1, false, true));
+}
+
 TEST(GoalieCatchRace, ABallBehindHisBackWithinTheRadiusIsNotHisByHand) {
   // He faces +y across the goal; the ball is 0.9 m from him on his back side (towards -y), within
   // the catch radius but not the catch area (catch directions +-90 degrees of the body).
