@@ -357,8 +357,16 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
       }
     }
   }
-  // Against the ball where an opponent will have it (a pass's receiver shoots first time).
-  return goalie_guard(wm, mem, s.they_win_ball ? s.holder : std::nullopt);
+  return goalie_guard(wm, mem, guard_against(s, wm.ball().pos, wm.ball().vel));
+}
+
+std::optional<Vec2> guard_against(const Situation& s, const Vec2& ball, const Vec2& ball_vel) {
+  if (!s.they_win_ball || !s.holder) return std::nullopt;
+  // An opponent at the ball shoots from where it rolls to next: against where it is now, the
+  // goalie's spot lagged a dribbler by about a metre when the shot came (s18b: 1.0-1.2 m from
+  // the minimax spot of the ball at the kick, worth 1.0-1.4 cycles of margin).
+  if (s.their_cycles == 0) return ball + ball_vel;
+  return s.holder;  // a pass's receiver shoots first time
 }
 
 rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem, std::optional<Vec2> shot_from) {

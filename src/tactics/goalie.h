@@ -71,6 +71,10 @@ physics::InterceptResult catch_intercept(const rcss::ServerParams& sp, const rcs
 std::optional<rcss::Command> goalie_catch(const world::WorldModel& wm, GoalieMemory& mem,
                                           std::vector<std::string>& events);
 
+// The ball the guard spot plays against (nullopt: the ball as it is): where an opponent gets it
+// when they win it, a cycle ahead when one has it now.
+std::optional<Vec2> guard_against(const Situation& s, const Vec2& ball, const Vec2& ball_vel);
+
 // The goalie's command in play_on.
 std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
                                             GoalieMemory& mem, std::vector<std::string>& events);

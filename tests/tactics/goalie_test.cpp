@@ -122,6 +122,20 @@ TEST(GoalieCatchRace, ByHandHeGoesWhenHeIsThereNoLaterThanThey) {
   EXPECT_FALSE(goalie_goes_first(-1, -1, -1, false, true));
 }
 
+TEST(GoalieGuard, PlaysAgainstWhereTheyWillShootFrom) {
+  const Vec2 ball(-38.0, -10.0), vel(-0.6, 0.5);
+  Situation s;
+  EXPECT_FALSE(guard_against(s, ball, vel));  // not theirs: the ball as it is
+  s.they_win_ball = true;
+  s.holder = ball;
+  s.their_cycles = 0;  // a dribbler at it: where it rolls to next
+  ASSERT_TRUE(guard_against(s, ball, vel));
+  EXPECT_NEAR((*guard_against(s, ball, vel) - (ball + vel)).norm(), 0.0, 1e-9);
+  s.holder = Vec2(-36.0, 4.0);  // a pass's receiver there in 6 cycles: where he gets it
+  s.their_cycles = 6;
+  EXPECT_NEAR((*guard_against(s, ball, vel) - *s.holder).norm(), 0.0, 1e-9);
+}
+
 TEST(GoalieCatchRace, ABallBehindHisBackWithinTheRadiusIsNotHisByHand) {
   // He faces +y across the goal; the ball is 0.9 m from him on his back side (towards -y), within
   // the catch radius but not the catch area (catch directions +-90 degrees of the body).
