@@ -14,10 +14,6 @@ const Vec2 kOurGoal(-52.5, 0.0);
 constexpr int kGoalieUnum = 1;
 constexpr double kPressDistance = 1.0;  // the presser stands this far from the ball, goal-side
 constexpr double kCoverDistance = 6.0;  // the cover this far behind it
-// With the holder this near our goal the cover stands kShotCoverDistance from the ball, on his
-// shot: scored shots from 10-16 m had our nearest field player a median 2.8 m from the shooter,
-// blocked or saved ones 1.0-2.0 m (s18b); 5 m behind the presser covers no corner of the goal.
-constexpr double kShootingRange = 22.0, kShotCoverDistance = 3.0;
 constexpr int kMaxMarkAge = 30;
 // With the ball behind this x the forwards mark too.
 constexpr double kForwardsMarkX = -15.0;
@@ -117,9 +113,7 @@ PressPlan plan_press(const std::vector<std::pair<int, Vec2>>& ours, const Vec2& 
     plan.presser = p->unum;
     plan.press_cycles = p->k;
     plan.press_point = p->spot;
-    const bool shooting = geom::dist(holder, kOurGoal) < kShootingRange;
-    plan.cover_point = blocking_point(plan.press_point, kOurGoal,
-                                      (shooting ? kShotCoverDistance : kCoverDistance) - kPressDistance);
+    plan.cover_point = blocking_point(plan.press_point, kOurGoal, kCoverDistance - kPressDistance);
     if (const Cand* q = pick(previous.cover, p->unum)) plan.cover = q->unum;
   }
   return plan;

@@ -34,18 +34,6 @@ TEST(PressPlan, GoalSidePlayerPressesInFrontOfTheDribbleTheSameForEveryOrder) {
   EXPECT_GT(press_lookahead(Vec2(-16.0, 5.5), holder, 2, nullptr), press_lookahead(Vec2(-27.0, 4.0), holder, 2, nullptr));
 }
 
-TEST(PressPlan, InShootingRangeTheCoverStandsOnTheShot) {
-  // A holder 14 m from our goal: the cover 3 m from the ball, goal-side (on the shot: 5 m behind
-  // the presser covers no corner of the goal). 30 m out he stays 6 m back.
-  const std::vector<std::pair<int, Vec2>> ours{{3, Vec2(-44.0, 2.0)}, {5, Vec2(-45.0, -4.0)}, {6, Vec2(-30.0, 10.0)}};
-  for (const auto& [holder, gap] : {std::pair{Vec2(-39.0, -4.0), 3.0}, std::pair{Vec2(-23.0, -4.0), 6.0}}) {
-    const PressPlan plan = plan_press(ours, holder, 2);
-    ASSERT_NE(plan.cover, 0);
-    EXPECT_LT(geom::dist(plan.cover_point, kOurGoal), geom::dist(plan.press_point, kOurGoal));
-    EXPECT_NEAR(geom::dist(plan.cover_point, plan.press_point), gap - 1.0, 0.05) << holder.transpose();
-  }
-}
-
 TEST(PressPlan, LastCyclesPresserKeepsTheTaskUnlessClearlySlower) {
   const Vec2 holder(-20.0, 5.0);
   const std::vector<std::pair<int, Vec2>> ours{{3, Vec2(-27.0, 4.0)}, {5, Vec2(-28.0, 7.0)}, {2, Vec2(-40.0, -12.0)}};
