@@ -52,16 +52,16 @@ struct NearBall {
 Kicker ball_toucher_of(const Vec2& ball, const Vec2& ball_vel, double reach, const std::vector<NearBall>& mates,
                        const std::vector<NearBall>& opps);
 
-// The goalie's own race to a ball on `path` with his catch reach (the intercept table races
-// everyone, him too, with the kickable area): the first cycle he can be within the catch radius
-// of probability kMinCatchProbability (0.7), when a catch is legal where the ball is then (`cs`
-// with the ball there: inside our area, no ban, no back pass); cycles -1 otherwise. A pass across our
-// goal mouth 2-3 m in front of him had gone by, to an opponent who shot.
 // Whether the goalie goes for the ball, `mine` cycles away (by hand: within his catch radius),
 // against their `theirs` and our field players' `ours` (-1: never): before our field players
 // and, unless already going or by hand, two cycles before them.
 bool goalie_goes_first(int mine, int theirs, int ours, bool going, bool by_hand);
 
+// The goalie's own race to a ball on `path` with his catch reach (the intercept table races
+// everyone, him too, with the kickable area): the first cycle he can be within the catch radius
+// of probability kMinCatchProbability (0.7), when a catch is legal where the ball is then (`cs`
+// with the ball there: inside our area, no ban, no back pass); cycles -1 otherwise. A pass across our
+// goal mouth 2-3 m in front of him had gone by, to an opponent who shot.
 physics::InterceptResult catch_intercept(const rcss::ServerParams& sp, const rcss::PlayerType& type,
                                          const physics::PlayerState& self, const std::vector<Vec2>& path,
                                          const CatchSituation& cs);
