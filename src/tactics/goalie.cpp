@@ -66,9 +66,10 @@ rcss::Command goalie_move(const world::WorldModel& wm, const Vec2& target, doubl
   // Told to face the other way (facing this way he cannot see the ball): he turns round first.
   // Moving on as he faced, he had gone 3 to 6 cycles without seeing a ball dribbled across in
   // front of our goal, and was beaten by the shot that followed (s18, 2 goals in one match).
-  if (facing != 0.0 && across > 90.0) return face(wm, self.pos + geom::polar(10.0, want));
+  const auto face_want = [&] { return face(wm, self.pos + geom::polar(10.0, want)); };
+  if (facing != 0.0 && across > 90.0) return face_want();
   if (geom::dist(next, target) <= tol) {
-    if (across > 12.0) return face(wm, self.pos + geom::polar(10.0, want));
+    if (across > 12.0) return face_want();
     if (auto c = skills::stop(make_skill_context(wm))) return *c;
     return cmd::turn(0);
   }
@@ -251,16 +252,25 @@ CatchSituation catch_situation(const world::WorldModel& wm, const GoalieMemory& 
 
 }  // namespace
 
-std::optional<rcss::Command> goalie_catch(const world::WorldModel& wm, GoalieMemory& mem,
-                                          std::vector<std::string>& events) {
+namespace {
+
+// goalie_catch with the rules' answer (catch_allowed) already known.
+std::optional<rcss::Command> catch_if_sure(const world::WorldModel& wm, GoalieMemory& mem, bool allowed,
+                                           std::vector<std::string>& events) {
   const auto& g = wm.game();
-  const auto& sp = g.server();
-  if (!catch_allowed(sp, catch_situation(wm, mem), 0.3) || wm.ball().age > 1) return std::nullopt;
-  const CatchChance c = best_catch(sp, g.self_type(), wm.self().pos, wm.self().body, wm.ball().pos);
+  if (!allowed || wm.ball().age > 1) return std::nullopt;
+  const CatchChance c = best_catch(g.server(), g.self_type(), wm.self().pos, wm.self().body, wm.ball().pos);
   if (c.probability < kMinCatchProbability) return std::nullopt;
   mem.last_catch_attempt = g.cycles_sensed();
   events.push_back("catch time " + std::to_string(g.time()));
   return cmd::catch_ball(c.dir);
+}
+
+}  // namespace
+
+std::optional<rcss::Command> goalie_catch(const world::WorldModel& wm, GoalieMemory& mem,
+                                          std::vector<std::string>& events) {
+  return catch_if_sure(wm, mem, catch_allowed(wm.game().server(), catch_situation(wm, mem), 0.3), events);
 }
 
 std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
@@ -274,7 +284,7 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
 
   const CatchSituation cs = catch_situation(wm, mem);
   const bool may_catch = catch_allowed(sp, cs, 0.3);
-  if (auto c = goalie_catch(wm, mem, events)) return c;
+  if (auto c = catch_if_sure(wm, mem, may_catch, events)) return c;
   if (wm.ball_kickable()) {
     // Not catchable (outside the area, a back pass, the ban): clear it high and wide, in one
     // kick. Planned afresh every cycle, a three-kick clearance kept preparing: its first kicks

@@ -314,8 +314,7 @@ class DenoiserFilter final : public TrackFilter {
     P_.block<2, 2>(0, 2) = Pp * f;
     P_.block<2, 2>(2, 0) = Pp * f;
     guard();
-    P_anchor_ = P_;
-    v_anchor_ = v;
+    anchor(region_);  // the reset's anchor, with this velocity
   }
 
   // The worst-case region after k_ cycles: the last region moved by the drift and grown by the
