@@ -20,8 +20,6 @@ using rcss::PlayModeKind;
 namespace {
 // A catch is tried from this server probability up (a failed try starts the ban all the same).
 constexpr double kMinCatchProbability = 0.7;
-// The goalie's throw (a goal kick, after a catch) arrives at this speed (m/cycle).
-constexpr double kThrowArrive = 1.5;
 // Wait this long with the ball in hand so teammates spread out (the set play times out at 100).
 constexpr int kHoldCycles = 20;
 // Ball within this distance of our goal: the goalie moves at full effort.
@@ -128,40 +126,6 @@ Kicker ball_toucher(const world::WorldModel& wm) {
   return ball_toucher_of(wm.ball().pos, wm.ball().vel, g.self_type().kickable_area(g.server()) + 0.2, mates, opps);
 }
 
-std::optional<Vec2> free_receiver(const Vec2& from, const std::vector<Vec2>& teammates,
-                                  const std::vector<Vec2>& opponents) {
-  std::optional<Vec2> best;
-  double best_score = -1e9;
-  for (const Vec2& t : teammates) {
-    const double d = geom::dist(t, from);
-    if (d < 8.0 || d > 40.0 || t.x() < -40.0) continue;
-    double room = 15.0;
-    for (const Vec2& o : opponents) {
-      // An opponent near the throw's line counts as near him too.
-      const Vec2 on_line = geom::closest_on_segment(o, from, t);
-      const double along = geom::dist(on_line, from) / d;
-      const double lane = geom::dist(o, on_line) / std::max(0.3, along);
-      room = std::min({room, geom::dist(o, t), 0.5 * lane});
-    }
-    if (room < kThrowRoom) continue;
-    const double score = room - 0.05 * d + 0.03 * (t.x() + 52.5);
-    if (score > best_score) {
-      best_score = score;
-      best = t;
-    }
-  }
-  return best;
-}
-
-std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from) {
-  std::vector<Vec2> mates, opps;
-  for (const auto& t : wm.teammates())
-    if (t.age <= 4 && !t.goalie && t.unum != 1) mates.push_back(t.pos);
-  for (const auto& o : wm.opponents())
-    if (o.age <= 10) opps.push_back(o.pos);
-  return free_receiver(from, mates, opps);
-}
-
 std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,
                                               long mode_start_cycle) {
   const auto& g = wm.game();
@@ -190,20 +154,7 @@ std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, Goali
     return face(wm, Vec2(0, 0));
   }
   if (waited < kHoldCycles) return face(wm, Vec2(0, 0));
-  // A kick of several kicks under way is finished as planned (KickSequence): planned afresh
-  // every cycle, his goal kicks had moved the ball round him 4 to 9 times and left at 1.1 m a
-  // cycle (k0, 10 matches).
-  if (auto c = mem.restart_kick.next(wm, now)) return c;
-  Vec2 target(-10.0, ball.y() >= 0 ? 30.0 : -30.0);  // long, at the wing
-  double speed = 3.0;
-  if (auto t = free_teammate(wm, ball)) {
-    target = *t;
-    speed = pass_speed(wm, geom::dist(*t, ball), kThrowArrive);
-  }
-  const auto plan = skills::plan_kick(make_skill_context(wm), geom::polar(speed, geom::dir_deg(target - ball)));
-  const int kicks = std::clamp(static_cast<int>(plan.kicks.size()), 1, 3);
-  mem.restart_kick = KickSequence{target, speed, now, 1, kicks};
-  return kick_to(wm, target, speed, kicks);
+  return std::nullopt;  // the kick: the on-ball decision's
 }
 
 bool goalie_goes_first(int mine, int theirs, int ours, bool going, bool by_hand) {

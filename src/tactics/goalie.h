@@ -28,7 +28,6 @@ struct GoalieMemory {
   double guard_body = 90.0;  // the way he faces across the goal while guarding (+-90)
   long guard_turned = -1000;  // cycles_sensed when he last chose to face the other way
   long last_chase = -1000;   // cycles_sensed of the last cycle he went for the ball
-  KickSequence restart_kick;  // his restart kick of several kicks under way
 };
 
 // Who of the others last had the ball within kicking distance, from this cycle's picture (kNone
@@ -87,22 +86,13 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
 rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem,
                            std::optional<Vec2> shot_from = std::nullopt);
 
-// The goalie with the ball in his hands or at a goal kick (our set play inside our area).
+// The goalie with the ball in his hands or at a goal kick (our set play inside our area): his
+// move after a catch, fetching the ball, the wait while teammates spread out; nullopt when he
+// kicks now, which is the on-ball decision's as every restart kick of ours. His fixed choice
+// before (a throw to the teammate with the most room, else 3.0 m a cycle long at the wing) was
+// lost at 67 % of goal kicks (s18e and s18g, 20 matches): the long ball was won 14-16 m out.
 std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,
                                               long mode_start_cycle);
 
-// The teammate to throw to (a goal kick, after a catch): the one with the most room (the
-// distance to the nearest opponent, or half an opponent's distance from the throw's line scaled
-// by how far along it he stands), less for a long throw, 8-40 m away and in front of our area;
-// nullopt when nobody has kThrowRoom: then the goalie kicks long at the wing. An opponent near
-// the receiver counts at half his distance (the lane term at the line's end), so 4.5 asks for
-// about 9 m. In 6 matches (i0) HELIOS won 34 of the goalie's kicks in our third, short throws
-// of 1.2-1.8 m a cycle at goal kicks among them, and scored after 42 % of them (a score of 3
-// was enough then, an opponent about 6 m away).
-constexpr double kThrowRoom = 4.5;
-std::optional<Vec2> free_receiver(const Vec2& from, const std::vector<Vec2>& teammates,
-                                  const std::vector<Vec2>& opponents);
-// The same from the world model (teammates seen within 4 cycles, opponents within 10).
-std::optional<Vec2> free_teammate(const world::WorldModel& wm, const Vec2& from);
 
 }  // namespace parallax::tactics

@@ -242,7 +242,10 @@ std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel&
     if (g.goalie()) return goalie_guard(wm, goalie_mem_);
     return play_on(wm);
   }
-  if (g.goalie() && goalie_takes) return goalie_with_ball(wm, goalie_mem_, mode_start_cycle_);
+  if (g.goalie() && goalie_takes) {
+    if (auto c = goalie_with_ball(wm, goalie_mem_, mode_start_cycle_)) return c;
+    return on_ball(wm, true);
+  }
   if (!taker) {
     if (g.goalie()) return goalie_play(wm);
     Vec2 target = shape().position(g.unum(), ball);
@@ -297,8 +300,10 @@ std::optional<rcss::Command> TeamDecision::their_set_play(const world::WorldMode
 
 std::optional<rcss::Command> TeamDecision::goalie_play(const world::WorldModel& wm) {
   const auto& g = wm.game();
-  if (g.our_set_play() && in_our_penalty_area(wm.ball().pos, 0.0))  // goal kick or caught ball
-    return goalie_with_ball(wm, goalie_mem_, mode_start_cycle_);
+  if (g.our_set_play() && in_our_penalty_area(wm.ball().pos, 0.0)) {  // goal kick or caught ball
+    if (auto c = goalie_with_ball(wm, goalie_mem_, mode_start_cycle_)) return c;
+    return on_ball(wm, true);
+  }
   // The ball at his feet in play and no catch: the chain search's kick (no dribble, no hold),
   // as every other kick of ours. His fixed one-kick clearance to the wing (3.0 m a cycle asked,
   // 0.8-2.5 given from where the ball lay) went to them 38 % of the time, and 1.25 goals a
@@ -322,7 +327,7 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
     // After his own restart kick he may not touch the ball again (catch included) until
     // someone else has: guard the goal meanwhile.
     if (taker_lock_) {
-      if (!taker_dashed_ && wm.ball_kickable()) return goalie_with_ball(wm, goalie_mem_, -1000);
+      if (!taker_dashed_ && wm.ball_kickable()) return on_ball(wm, true);  // more kicks of his restart
       return goalie_guard(wm, goalie_mem_);
     }
     return goalie_play(wm);

@@ -155,25 +155,6 @@ TEST(GoalieCatchRace, ABallBehindHisBackWithinTheRadiusIsNotHisByHand) {
   EXPECT_EQ(catch_intercept(sp, type, me, front, cs).cycles, 0);
 }
 
-TEST(GoalieThrow, OnlyARealFreeTeammateGetsTheThrow) {
-  const Vec2 from(-47.0, 9.2);  // a goal kick
-  // A centre back 12 m away with an opponent 5 m from him: not free (a match's goal kicks of
-  // 1.4 m a cycle to such a teammate were won by HELIOS).
-  EXPECT_FALSE(free_receiver(from, {Vec2(-37.0, 16.0)}, {Vec2(-33.0, 19.0)}));
-  // The same with the opponent 10 m off him and off the line: free.
-  const auto t = free_receiver(from, {Vec2(-37.0, 16.0)}, {Vec2(-28.0, 21.0)});
-  ASSERT_TRUE(t);
-  EXPECT_NEAR(t->x(), -37.0, 1e-9);
-  // An opponent standing on the throw's line blocks it even when far from the receiver.
-  EXPECT_FALSE(free_receiver(from, {Vec2(-27.0, 9.2)}, {Vec2(-40.0, 9.5)}));
-  // Of two free ones, the one with more room.
-  const auto b = free_receiver(from, {Vec2(-37.0, 16.0), Vec2(-35.0, -5.0)}, {Vec2(-28.0, 21.0)});
-  ASSERT_TRUE(b);
-  EXPECT_NEAR(b->y(), -5.0, 1e-9);
-  // Nobody within 8-40 m in front of our area.
-  EXPECT_FALSE(free_receiver(from, {Vec2(-44.0, 12.0), Vec2(-2.0, 0.0)}, {}));
-}
-
 }  // namespace
 }  // namespace parallax::tactics
 

@@ -254,3 +254,45 @@ TEST(GoalieDecision, FinishesAGoalKickOfSeveralKicksAsPlanned) {
 
 }  // namespace
 }  // namespace parallax::tactics
+
+namespace parallax::tactics {
+namespace {
+
+// A goal kick with our team in its goal-kick places and four of theirs pressing, one of them 16 m
+// out on the line to the near wing, none of ours free of them by 4.5 m (free_receiver, before):
+// his fixed choice was 3.0 m a cycle along that line, lost 67 % of the time at goal kicks (s18e
+// and s18g); the on-ball search's kick goes where we get it.
+TEST(GoalieDecision, AGoalKickIsTheSearchsKickAwayFromTheirMan) {
+  const geom::Vec2 me(-47.5, -9.2);
+  const geom::Vec2 ball(-47.0, -9.16);
+  const std::vector<test::SeenPlayer> seen{
+      {"Parallax", 2, {-33.0, -11.0}}, {"Parallax", 3, {-33.0, 11.0}}, {"Parallax", 4, {-27.0, -26.0}},
+      {"Parallax", 5, {-27.0, 26.0}},  {"Parallax", 6, {-22.0, 0.0}},  {"Parallax", 7, {-10.0, -15.0}},
+      {"Parallax", 8, {-10.0, 15.0}},  {"Other", 9, {-33.0, -16.5}},   {"Other", 10, {-31.0, -8.0}},
+      {"Other", 11, {-31.0, 9.0}},     {"Other", 7, {-24.0, 3.0}}};
+  world::WorldModel wm("Parallax");
+  wm.game().set_goalie(true);
+  wm.on_message(parse("(init l 1 before_kick_off)"));
+  wm.on_message(parse("(hear 1 referee goal_kick_l)"));
+  TeamDecision decision(FormationSet::builtin());
+  std::string onball;
+  for (int t = 1; t <= 40 && onball.empty(); ++t) {
+    wm.on_message(parse(sb(t)));
+    wm.on_message(parse(test::add_players(make_see(t, me, 0.0, ball), me, 0.0, seen)));
+    const auto cmds = decision.decide(wm);
+    wm.on_commands_sent(cmds);
+    for (const auto& e : decision.take_events())
+      if (e.find("onball") != std::string::npos) onball = e;
+  }
+  ASSERT_FALSE(onball.empty()) << "no on-ball search";
+  double tx = 0, ty = 0;
+  const auto at = onball.find(" to (");
+  ASSERT_NE(at, std::string::npos) << onball;
+  ASSERT_EQ(std::sscanf(onball.c_str() + at, " to (%lf %lf)", &tx, &ty), 2) << onball;
+  // Not along the line to the wing past their no. 9 (y = -30 at x = -10).
+  const double along_wing = -9.16 + (tx + 47.0) * (-30.0 + 9.16) / 37.0;
+  EXPECT_GT(std::fabs(ty - along_wing), 4.0) << onball;
+}
+
+}  // namespace
+}  // namespace parallax::tactics
