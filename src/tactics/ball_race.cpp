@@ -102,7 +102,14 @@ RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_v
         }
       } else {
         if (r.opp >= 0) continue;
-        if (can_reach_from(p, from, b, t, p.uncertainty + spread)) {
+        // Before anybody has moved (a kick this cycle) only an opponent who has the ball in his
+        // control now plays it: it is gone before he can step to it, and the region of where he
+        // may be grows only as he moves. Counted with that region, a HELIOS player 1.1-2 m off
+        // had "won" every kick of ours at the ball, the hold beat them by a fraction, and such
+        // holds in our third were lost 76 % of the time (s18g: 3.4 goals a match followed),
+        // while passes chosen at chances under 0.5 arrived 69 % of the time.
+        const double reach_extra = t == 0 ? 0.0 : p.uncertainty + spread;
+        if (can_reach_from(p, from, b, t, reach_extra)) {
           r.opp = i;
           r.opp_cycle = t;
           r.opp_ball = b;

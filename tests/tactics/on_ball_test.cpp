@@ -147,6 +147,28 @@ TEST(OnBall, AnUncertainOpponentMakesAMarginalPassUnsafe) {
   EXPECT_LT(unseen.value, seen.value);
 }
 
+TEST(OnBall, AKickLeavesAnOpponentBesideTheBallWhoCannotPlayItNow) {
+  // Self at (0, 0), the ball 0.5 m in front, a teammate 12 m behind on the left. An opponent
+  // 1.4 m from the ball on the other side, his region 0.5 m: he cannot play the ball this cycle,
+  // and the pass leaves before he can step to it.
+  Scene s(Vec2(0, 0));
+  const int m = s.mate(Vec2(-6, 10), 6);
+  s.opp(Vec2(1.4, -1.0), 9, 0.5);
+  const OnBallAction pass = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(-6, 10), 1.7, m);
+  EXPECT_EQ(pass.kicks, 1);
+  EXPECT_EQ(pass.next_holder, m);
+  EXPECT_GT(pass.chance, 0.9);
+  // The ball in his control now (0.9 m from it): he plays it as we kick.
+  s.field.players.back().pos = Vec2(1.3, -0.6);
+  const OnBallAction contested = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(-6, 10), 1.7, m);
+  EXPECT_LT(contested.chance, 0.1);
+  // Holding the ball beside him is no safer than it was: he gets to it next cycle.
+  s.field.players.back().pos = Vec2(1.4, -1.0);
+  const auto holds = generate_actions(s.field, s.root);
+  for (const auto& a : holds)
+    if (a.kind == OnBallKind::kHold) EXPECT_LT(a.chance, 0.5);
+}
+
 TEST(OnBall, AnUnguardedGoalIsShotAt) {
   Scene s(Vec2(38, 3));
   s.mate(Vec2(30, -10), 9);
