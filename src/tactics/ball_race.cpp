@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "geom/angle.h"
+#include "tactics/goalie_geometry.h"
 
 namespace parallax::tactics {
 
@@ -86,6 +87,7 @@ RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_v
       }
     }
     r.last_ball = b;
+    const bool closed = opt.our_area_closed && ball_in_our_penalty_area(sp, b);
     const double spread = field.ball_error + field.kick_noise * spread_sum;
     for (int i = 0; i < n; ++i) {
       if (i == opt.skip) continue;
@@ -93,6 +95,7 @@ RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_v
       const double qp = qpow[static_cast<std::size_t>(i)];
       qpow[static_cast<std::size_t>(i)] = qp * p.decay;
       const Vec2 from = p.pos + p.vel * ((1.0 - qp) / (1.0 - p.decay));
+      if (closed) continue;
       if (p.teammate) {
         if (!opt.mates || r.mate >= 0 || p.offside || step < opt.mate_min_step) continue;
         if (can_reach_from(p, from, b, t, -p.uncertainty)) {

@@ -74,6 +74,11 @@ struct RaceOptions {
   // Cycles the ball travels before a teammate may take it: one standing by the kick (two of ours
   // at the ball) does not receive a kick meant to travel, he has no cycle to see it coming.
   int mate_min_step = 0;
+  // Our goal kick: nobody plays the ball before it leaves our penalty area (the mode stays
+  // goal_kick until then: our players keep their set-play places, an opponent's touch has it
+  // retaken). Without it the race gave the goalie's pass to a teammate it passed 2 m from in
+  // our area, at 0.99, and HELIOS took it on the edge of the area (s19c).
+  bool our_area_closed = false;
 };
 
 // Whether player `p` can control a ball at `b` after `t` cycles of moving, with `extra` metres

@@ -104,6 +104,7 @@ OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallK
   ro.delay = a.kicks - 1 + later_delay(state);
   ro.skip = state.holder;
   ro.mate_min_step = kMateMinStep;
+  ro.our_area_closed = state.goal_kick;
   const Vec2 vel = geom::polar(speed, dir);
   if (after_touch) ++ro.delay;
   const RaceResult r = after_touch ? race(field, state.ball + vel, vel * field.sp->ball_decay, ro)

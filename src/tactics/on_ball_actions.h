@@ -29,6 +29,7 @@ struct HolderState {
   bool can_hold = true;
   int held_cycles = 0;        // cycles he has held the ball in a row (each makes holding dearer)
   double offside_x = 52.5;    // teammates beyond this may not receive a forward ball
+  bool goal_kick = false;     // our goal kick: nobody plays the ball inside our penalty area
 };
 
 struct OnBallAction {

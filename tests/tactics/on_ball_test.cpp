@@ -164,9 +164,31 @@ TEST(OnBall, AKickLeavesAnOpponentBesideTheBallWhoCannotPlayItNow) {
   EXPECT_LT(contested.chance, 0.1);
   // Holding the ball beside him is no safer than it was: he gets to it next cycle.
   s.field.players.back().pos = Vec2(1.4, -1.0);
-  const auto holds = generate_actions(s.field, s.root);
-  for (const auto& a : holds)
-    if (a.kind == OnBallKind::kHold) EXPECT_LT(a.chance, 0.5);
+  EXPECT_LT(evaluate_hold(s.field, s.root).chance, 0.5);
+}
+
+TEST(OnBall, AtOurGoalKickNobodyPlaysTheBallInsideOurArea) {
+  // The goalie's goal kick along our no. 5, 2 m off its path inside the area, towards their
+  // no. 11 on the area's edge (s19c, match 6: judged 0.99 for no. 5 at its second cycle, taken
+  // by HELIOS on the edge). At a goal kick our players keep their places until the ball leaves
+  // the area: the ball is theirs on the edge.
+  Scene s(Vec2(-47.3, 8.8), 170.0);
+  s.root.ball = Vec2(-47.0, 9.16);
+  s.root.can_dribble = s.root.can_hold = false;
+  s.mate(Vec2(-43.7, 7.7), 5);
+  const int far = s.mate(Vec2(-12.0, 6.6), 8);
+  s.opp(Vec2(-31.8, 3.4), 11, 0.5);
+  const OnBallAction play_on = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(-12.0, 6.6), 2.13, far);
+  EXPECT_GT(play_on.chance, 0.9);  // the race's no. 5, in play
+  s.root.goal_kick = true;
+  const OnBallAction goal_kick = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(-12.0, 6.6), 2.13, far);
+  EXPECT_LT(goal_kick.chance, 0.1);
+  EXPECT_GT(goal_kick.lost_at.x(), -36.5);  // on the edge, not inside
+  // A goal kick to a teammate out of the area and away from their man is still ours.
+  const int open = s.mate(Vec2(-30.0, 25.0), 4);
+  const OnBallAction wide = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(-30.0, 25.0), 2.2, open);
+  EXPECT_EQ(wide.next_holder, open);
+  EXPECT_GT(wide.chance, 0.8);
 }
 
 TEST(OnBall, AnUnguardedGoalIsShotAt) {
