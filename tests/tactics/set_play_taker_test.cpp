@@ -2,6 +2,7 @@
 // touch the ball before another player does (rcssserver's free-kick fault: FreeKickRef).
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 
 #include "physics/ball_model.h"
@@ -21,6 +22,14 @@ bool has(const std::vector<rcss::Command>& cmds, rcss::CommandKind k) {
   for (const auto& c : cmds)
     if (c.kind == k) return true;
   return false;
+}
+
+// Where an on-ball decision's event ("onball ... to (x y) ...") aims, if it says.
+std::optional<geom::Vec2> onball_target(const std::string& onball) {
+  const auto at = onball.find(" to (");
+  double x = 0, y = 0;
+  if (at == std::string::npos || std::sscanf(onball.c_str() + at, " to (%lf %lf)", &x, &y) != 2) return std::nullopt;
+  return geom::Vec2(x, y);
 }
 
 TEST(SetPlayTaker, NoTouchAfterADashUntilSomeoneElseTouches) {
@@ -188,11 +197,9 @@ TEST(GoalieDecision, ABallHeMayNotCatchIsKickedByTheSearch) {
   for (const auto& e : r.events)
     if (e.find("onball") != std::string::npos) onball = e;
   ASSERT_FALSE(onball.empty()) << "no on-ball search";
-  double tx = 0, ty = 0;
-  const auto at = onball.find(" to (");
-  ASSERT_NE(at, std::string::npos) << onball;
-  ASSERT_EQ(std::sscanf(onball.c_str() + at, " to (%lf %lf)", &tx, &ty), 2) << onball;
-  EXPECT_LT(ty, 0.0) << onball;  // away from their two men, not at the wing (y = +32)
+  const auto target = onball_target(onball);
+  ASSERT_TRUE(target) << onball;
+  EXPECT_LT(target->y(), 0.0) << onball;  // away from their two men, not at the wing (y = +32)
 }
 
 // Kicks of his goal kick from a ball at `offset` from him (he faces +x) until it leaves him;
@@ -285,13 +292,11 @@ TEST(GoalieDecision, AGoalKickIsTheSearchsKickAwayFromTheirMan) {
       if (e.find("onball") != std::string::npos) onball = e;
   }
   ASSERT_FALSE(onball.empty()) << "no on-ball search";
-  double tx = 0, ty = 0;
-  const auto at = onball.find(" to (");
-  ASSERT_NE(at, std::string::npos) << onball;
-  ASSERT_EQ(std::sscanf(onball.c_str() + at, " to (%lf %lf)", &tx, &ty), 2) << onball;
+  const auto target = onball_target(onball);
+  ASSERT_TRUE(target) << onball;
   // Not along the line to the wing past their no. 9 (y = -30 at x = -10).
-  const double along_wing = -9.16 + (tx + 47.0) * (-30.0 + 9.16) / 37.0;
-  EXPECT_GT(std::fabs(ty - along_wing), 4.0) << onball;
+  const double along_wing = -9.16 + (target->x() + 47.0) * (-30.0 + 9.16) / 37.0;
+  EXPECT_GT(std::fabs(target->y() - along_wing), 4.0) << onball;
 }
 
 }  // namespace
