@@ -6,7 +6,6 @@
 
 #include "skills/context.h"
 #include "skills/intercept.h"
-#include "skills/kick.h"
 #include "skills/movement.h"
 #include "tactics/actions.h"
 #include "tactics/skill_bridge.h"

@@ -94,5 +94,4 @@ rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem,
 std::optional<rcss::Command> goalie_with_ball(const world::WorldModel& wm, GoalieMemory& mem,
                                               long mode_start_cycle);
 
-
 }  // namespace parallax::tactics
