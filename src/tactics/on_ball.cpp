@@ -107,7 +107,7 @@ std::optional<OnBallChoice> decide_on_ball(const world::WorldModel& wm, const Si
   root.can_dribble = root.can_hold = !set_play;
   root.offside_x = s.offside_line_x;
   root.held_cycles = held_cycles;
-  root.goal_kick = set_play && g.our_set_play() && g.play_mode().kind == rcss::PlayModeKind::kGoalKick;
+  root.goal_kick = g.our_set_play() && g.play_mode().kind == rcss::PlayModeKind::kGoalKick;
   ChainOptions opt = opt_in;
   if (set_play) opt.first.dribbles = opt.first.hold = false;
   OnBallChoice c;

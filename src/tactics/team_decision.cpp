@@ -242,10 +242,7 @@ std::optional<rcss::Command> TeamDecision::our_set_play(const world::WorldModel&
     if (g.goalie()) return goalie_guard(wm, goalie_mem_);
     return play_on(wm);
   }
-  if (g.goalie() && goalie_takes) {
-    if (auto c = goalie_with_ball(wm, goalie_mem_, mode_start_cycle_)) return c;
-    return on_ball(wm, true);
-  }
+  if (g.goalie() && goalie_takes) return goalie_restart(wm);
   if (!taker) {
     if (g.goalie()) return goalie_play(wm);
     Vec2 target = shape().position(g.unum(), ball);
@@ -298,12 +295,15 @@ std::optional<rcss::Command> TeamDecision::their_set_play(const world::WorldMode
   return position(wm, target);
 }
 
+std::optional<rcss::Command> TeamDecision::goalie_restart(const world::WorldModel& wm) {
+  if (auto c = goalie_with_ball(wm, goalie_mem_, mode_start_cycle_)) return c;
+  return on_ball(wm, true);
+}
+
 std::optional<rcss::Command> TeamDecision::goalie_play(const world::WorldModel& wm) {
   const auto& g = wm.game();
-  if (g.our_set_play() && in_our_penalty_area(wm.ball().pos, 0.0)) {  // goal kick or caught ball
-    if (auto c = goalie_with_ball(wm, goalie_mem_, mode_start_cycle_)) return c;
-    return on_ball(wm, true);
-  }
+  if (g.our_set_play() && in_our_penalty_area(wm.ball().pos, 0.0))  // goal kick or caught ball
+    return goalie_restart(wm);
   // The ball at his feet in play and no catch: the chain search's kick (no dribble, no hold),
   // as every other kick of ours. His fixed one-kick clearance to the wing (3.0 m a cycle asked,
   // 0.8-2.5 given from where the ball lay) went to them 38 % of the time, and 1.25 goals a

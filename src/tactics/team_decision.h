@@ -37,6 +37,9 @@ class TeamDecision {
   std::optional<rcss::Command> their_set_play(const world::WorldModel& wm);
   std::optional<rcss::Command> play_on(const world::WorldModel& wm);
   std::optional<rcss::Command> goalie_play(const world::WorldModel& wm);
+  // The goalie's restart in our area (goal kick, after his catch): goalie_with_ball's move and
+  // wait, then the on-ball search's kick.
+  std::optional<rcss::Command> goalie_restart(const world::WorldModel& wm);
   // With the ball: the chain search's first action (pass, dribble, shot, hold, kick into space).
   // `set_play`: a restart (or the rest of its kick sequence), where the taker may not touch the
   // ball again after a dash: no dribble, no hold.
