@@ -235,13 +235,9 @@ std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const S
   const CatchSituation cs = catch_situation(wm, mem);
   const bool may_catch = catch_allowed(sp, cs, 0.3);
   if (auto c = catch_if_sure(wm, mem, may_catch, events)) return c;
-  if (wm.ball_kickable()) {
-    // Not catchable (outside the area, a back pass, the ban): clear it high and wide, in one
-    // kick. Planned afresh every cycle, a three-kick clearance kept preparing: its first kicks
-    // moved the ball round him towards the goal line, once into our goal.
-    const Vec2 wing(std::min(ball.x() + 35.0, 0.0), ball.y() >= 0 ? 32.0 : -32.0);
-    return kick_to(wm, wing, 3.0, 1);
-  }
+  // No kick here: a ball at his feet in play, or at his restart, is the on-ball search's
+  // (TeamDecision::goalie_play); in any other mode the kick is not his (their restart, or ours
+  // outside our area, which a field player takes).
   // A shot on its way: onto its path, as early as the reach model allows.
   if (wm.ball().age <= 2 && wm.ball().vel_age <= 3) {
     if (const auto shot = predict_shot(sp, ball, wm.ball().vel)) {

@@ -74,7 +74,8 @@ std::optional<rcss::Command> goalie_catch(const world::WorldModel& wm, GoalieMem
 // when they win it, a cycle ahead when one has it now.
 std::optional<Vec2> guard_against(const Situation& s, const Vec2& ball, const Vec2& ball_vel);
 
-// The goalie's command in play_on.
+// The goalie's command in play, and at a restart he does not take: positioning, saves, catches,
+// going for a ball he reaches first; never a kick (a ball at his feet is the on-ball search's).
 std::optional<rcss::Command> goalie_play_on(const world::WorldModel& wm, const Situation& s,
                                             GoalieMemory& mem, std::vector<std::string>& events);
 

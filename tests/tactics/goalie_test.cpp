@@ -30,27 +30,6 @@ world::WorldModel goalie_seeing(const geom::Vec2& me, double head, const geom::V
   return wm;
 }
 
-TEST(GoalieClear, ABallHeMayNotCatchIsClearedInOneKickAtTheWing) {
-  // The goalie with the ball just behind him at his goal, a teammate's back pass: no catch.
-  // He clears it in one kick at the wing; the plan of up to three kicks started with a preparing
-  // kick that moved the ball round him towards the goal line (a match: into our goal).
-  const geom::Vec2 me(-50.0, 0.0), ball(-50.55, 0.2);
-  const world::WorldModel wm = goalie_seeing(me, 0.0, ball);
-  ASSERT_TRUE(wm.game().goalie());
-  ASSERT_TRUE(wm.ball_kickable());
-  GoalieMemory mem;
-  mem.last_kicker = Kicker::kTeammate;
-  std::vector<std::string> events;
-  const auto c = goalie_play_on(wm, Situation{}, mem, events);
-  ASSERT_TRUE(c);
-  double power = 0, dir = 0;
-  ASSERT_EQ(std::sscanf(c->text.c_str(), "(kick %lf %lf)", &power, &dir), 2) << c->text;
-  // The wing (-15.5, 32) lies about 42 degrees left of his body (facing +x).
-  const double wing = geom::dir_deg(geom::Vec2(-15.5, 32.0) - wm.ball().pos);
-  EXPECT_NEAR(dir, wing, 10.0);
-  EXPECT_NEAR(power, 100.0, 1e-6);
-}
-
 TEST(GoalieCatchRace, APassAcrossTheGoalMouthInFrontOfHimIsHisByHand) {
   // After a match (i0, cycle 1166): a pass from the by-line at y = 12.6 across our goal mouth at
   // 2.5 m a cycle went 3 m in front of the goalie to an opponent who shot. Here it passes 2.5 m

@@ -202,6 +202,28 @@ TEST(GoalieDecision, ABallHeMayNotCatchIsKickedByTheSearch) {
   EXPECT_LT(target->y(), 0.0) << onball;  // away from their two men, not at the wing (y = +32)
 }
 
+// Our free kick just outside our area with the ball at the goalie's feet: the kick is the field
+// player's who takes our restarts there (our no. 4, beside it), not the goalie's. His old fixed
+// clearance at the wing fired for any ball at his feet outside play.
+TEST(GoalieDecision, NoKickAtOurRestartOutsideTheArea) {
+  const geom::Vec2 me(-34.5, 0.0);
+  world::WorldModel wm("Parallax");
+  wm.game().set_goalie(true);
+  wm.on_message(parse("(init l 1 before_kick_off)"));
+  wm.on_message(parse("(hear 1 referee free_kick_l)"));
+  TeamDecision decision(FormationSet::builtin());
+  const std::vector<test::SeenPlayer> others{{"Parallax", 4, {-33.0, 2.0}}, {"Other", 9, {-24.0, 4.0}}};
+  std::vector<rcss::Command> cmds;
+  for (int t = 1; t <= 8; ++t) {
+    wm.on_message(parse(sb(t)));
+    wm.on_message(parse(test::add_players(make_see(t, me, 0.0, me + geom::Vec2(0.5, 0.2)), me, 0.0, others)));
+    ASSERT_TRUE(wm.ball_kickable());
+    cmds = decision.decide(wm);
+    wm.on_commands_sent(cmds);
+    EXPECT_FALSE(has(cmds, rcss::CommandKind::kKick)) << "cycle " << t << ": " << cmds.front().text;
+  }
+}
+
 // Kicks of his goal kick from a ball at `offset` from him (he faces +x) until it leaves him;
 // the ball's speed then.
 double goal_kick(const geom::Vec2& offset, int* kicks, std::mt19937* rng) {
