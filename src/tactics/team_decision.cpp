@@ -51,6 +51,8 @@ constexpr int kMaxKicks = 3;
 // default type); a spot within this share of the distance to the ball counts as reached.
 constexpr double kPositionPowerPerInc = 1.7;
 constexpr double kPositionTolerancePerBallDistance = 0.1;
+// The dash power of a step at a ball our refused kick says is just out of reach.
+constexpr double kFailedKickStep = 40.0;
 }  // namespace
 
 bool TeamDecision::our_kickoff(const world::WorldModel& wm) const {
@@ -173,6 +175,13 @@ std::optional<rcss::Command> TeamDecision::intercept(const world::WorldModel& wm
   }
   last_intercept_cycle_ = now;
   if (auto c = skills::intercept(make_skill_context(wm))) return c;
+  // At the ball by our estimate, but the server has just refused our kick there: it is a little
+  // farther off than we believe. A short step at it (a dash in its direction, the body kept)
+  // until the next see corrects the estimate.
+  if (wm.kick_failed()) {
+    const Vec2 rel = wm.ball().pos - wm.self().pos;
+    if (rel.norm() > 1e-3) return cmd::dash(kFailedKickStep, geom::angle_diff_deg(geom::dir_deg(rel), wm.self().body));
+  }
   return face(wm, wm.ball().pos);
 }
 

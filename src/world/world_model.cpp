@@ -220,6 +220,15 @@ void WorldModel::on_sense_body(const rcss::SenseBodyMsg& sb) {
   ++self_.pos_age;
   self_.pos_sigma = localizer_.sigma();
 
+  // --- our last kick: the server counts only kicks it carries out, so a kick count that did not
+  // rise means the ball was out of our kickable area (s20e: 76 of 435 kicks a match), and its push
+  // must not move the estimate. Until the ball is seen again it is not taken to be kickable: a
+  // second kick at the same estimate failed as well 17 times a match.
+  if (sent_kick_ && last_sb_) {
+    kick_failed_ = sb.kick_count == last_sb_->kick_count;
+    if (kick_failed_) sent_kick_accel_.reset();
+  }
+
   // --- predict every track one cycle
   if (ball_filter_) {
     ball_filter_->predict(ball_motion(sb.collision.ball));
@@ -370,6 +379,7 @@ void WorldModel::update_ball(const rcss::SeeMsg& see) {
   // from close by, where the see prints no velocity).
   if (s.vel || ball_filter_->vel_sigma() < kKnownVelSigma) ball_.vel_age = 0;
   ball_.age = 0;
+  kick_failed_ = false;
   ball_.seen_dist = see.ball->rel.dist;
   ball_.seen_pos = s.centre();
 }
@@ -623,7 +633,7 @@ int nearest_teammate_to_ball(const WorldModel& wm, int except, bool include_goal
 }
 
 bool WorldModel::ball_kickable() const {
-  if (!ball_.known() || ball_.age > 3) return false;
+  if (!ball_.known() || ball_.age > 3 || kick_failed_) return false;
   const auto& type = game_.self_type();
   return geom::dist(ball_.pos, self_.pos) < type.kickable_area(game_.server()) - 0.05;
 }

@@ -76,8 +76,11 @@ class WorldModel {
   // the server ignores them until it runs out.
   bool tackle_frozen() const { return last_sb_ && last_sb_->tackle.expires > 0; }
 
-  // True when the ball is within our kickable area.
+  // True when the ball is within our kickable area; false from a kick the server did not carry out
+  // (the sense_body's kick count did not rise: the ball was out of reach) until the ball is seen.
   bool ball_kickable() const;
+  // Our kick of the last cycle failed and the ball has not been seen since.
+  bool kick_failed() const { return kick_failed_; }
 
   // True once the server confirmed (gaussian_see) with "(ok gaussian_see)": from then on ball,
   // player and flag distances are read as gaussian samples (vision_band.h). The server cannot
@@ -131,6 +134,7 @@ class WorldModel {
   bool sent_kick_ = false;
   bool sent_tackle_ = false;
   std::optional<Vec2> sent_kick_accel_;  // our kick's push, for the next ball prediction
+  bool kick_failed_ = false;
   Vec2 last_disp_rel_{0, 0};  // this cycle's dead-reckoned displacement, head frame
   double disp_head_ = 0;      // head used for it
   double view_angle_ = 120;

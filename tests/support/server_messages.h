@@ -149,6 +149,13 @@ inline std::string sb(int t) {
   return buf;
 }
 
+// The same with the kick counter at `kicks` (the server counts the kicks it carried out).
+inline std::string sb_kicks(int t, int kicks) {
+  std::string s = sb(t);
+  const std::string from = "(kick 0)";
+  return s.replace(s.find(from), from.size(), "(kick " + std::to_string(kicks) + ")");
+}
+
 // The same with the focus point at `dist` and `dir` (degrees, relative to the neck).
 inline std::string sb_focus(int t, double dist, double dir) {
   std::string s = sb(t);

@@ -106,10 +106,42 @@ TEST(WorldModel, OurOwnKickMovesTheBallEstimateBeforeItIsSeenAgain) {
     ASSERT_GT(accel.norm(), 1.0);
     const geom::Vec2 before = wm.ball().pos;
     wm.on_commands_sent({rcss::cmd::kick(100, 0)});
-    wm.on_message(parse(sb(5)));
+    wm.on_message(parse(test::sb_kicks(5, 1)));  // the server carried it out
     EXPECT_NEAR(wm.ball().vel.x(), accel.x() * sp.ball_decay, 0.1) << static_cast<int>(e);
     EXPECT_NEAR(wm.ball().pos.x(), before.x() + accel.x(), 0.15) << static_cast<int>(e);
     EXPECT_FALSE(wm.ball_kickable());
+    EXPECT_FALSE(wm.kick_failed());
+  }
+}
+
+TEST(WorldModel, AKickTheServerRefusedNeitherMovesTheBallNorLeavesItKickable) {
+  // We believe the ball 0.9 m ahead and kick; the next sense_body's kick count has not risen, so
+  // the ball was out of our reach: the estimate keeps its place (no push), and it is not taken
+  // for kickable again until a see shows it.
+  const geom::Vec2 me(0.0, 0.0), ball(0.9, 0.0);
+  for (auto e : {Estimator::kBaseline, Estimator::kDenoiser}) {
+    WorldModel wm("Parallax", WorldModelConfig{e});
+    wm.on_message(parse("(init l 7 play_on)"));
+    for (int t = 1; t <= 4; ++t) {
+      wm.on_message(parse(sb(t)));
+      wm.on_message(parse(make_see(t, me, 0.0, ball)));
+      wm.on_commands_sent({});
+    }
+    ASSERT_TRUE(wm.ball_kickable());
+    const geom::Vec2 before = wm.ball().pos;
+    wm.on_commands_sent({rcss::cmd::kick(100, 0)});
+    wm.on_message(parse(sb(5)));  // kick count still 0
+    EXPECT_TRUE(wm.kick_failed()) << static_cast<int>(e);
+    EXPECT_NEAR(wm.ball().pos.x(), before.x(), 0.05) << static_cast<int>(e);
+    EXPECT_FALSE(wm.ball_kickable()) << static_cast<int>(e);
+    // A second kick at the same estimate is not chosen; no see yet, no kick sent: still refused.
+    wm.on_commands_sent({});
+    wm.on_message(parse(sb(6)));
+    EXPECT_FALSE(wm.ball_kickable()) << static_cast<int>(e);
+    // The ball seen at our feet again: kickable.
+    wm.on_message(parse(make_see(6, me, 0.0, ball)));
+    EXPECT_FALSE(wm.kick_failed()) << static_cast<int>(e);
+    EXPECT_TRUE(wm.ball_kickable()) << static_cast<int>(e);
   }
 }
 
