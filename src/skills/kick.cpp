@@ -126,6 +126,15 @@ KickPlan fastest_kick(const SkillContext& ctx, double dir, const KickOptions& op
   return plan_kick(ctx, geom::polar(ctx.sp.ball_speed_max, dir), opt);
 }
 
+namespace {
+// Our ball velocity's error, as a share of its speed, that a hold allows for.
+constexpr double kHoldVelocityError = 0.1;
+// A held ball stays at least this far inside the kickable area, noise counted.
+constexpr double kHoldEdgeMargin = 0.05;
+// A spot the noise may carry out of reach ranks below every spot it cannot.
+constexpr double kHoldUnsafe = 100.0;
+}  // namespace
+
 std::optional<rcss::Command> hold_ball(const SkillContext& ctx, const KickOptions& opt) {
   const PlayerState& p = ctx.self;
   const double rate = kick_rate(ctx.sp, ctx.type, p, ctx.ball.pos);
@@ -148,7 +157,15 @@ std::optional<rcss::Command> hold_ball(const SkillContext& ctx, const KickOption
       // Far from the nearest opponent first; then a gentle kick (less noise, ball stays calm)
       // and a spot in front where the next kick is strong.
       const double front = std::cos(geom::angle_diff_deg(ai * 10.0, 0.0) * geom::kDeg2Rad);
-      const double score = std::min(nearest, 5.0) * 10.0 - a.norm() + 0.2 * front;
+      double score = std::min(nearest, 5.0) * 10.0 - a.norm() + 0.2 * front;
+      // The spot must leave room for what moves the ball off it: this kick's noise disc, the
+      // ball's own noise on the step (ball_rand per axis of its new speed) and our error on a
+      // moving ball's velocity. Holds of a ball moving at 0.6 m a cycle or more had left it
+      // outside our kickable area a third of the time (s20e), and the next kick failed.
+      const double spread = kick_max_rand(ctx.sp, ctx.type, p, ctx.ball, a.norm() / rate) +
+                            ctx.sp.ball_rand * std::sqrt(2.0) * (ctx.ball.vel + a).norm() +
+                            kHoldVelocityError * ctx.ball.vel.norm();
+      if (r + spread > ctx.type.kickable_area(ctx.sp) - kHoldEdgeMargin) score -= kHoldUnsafe;
       if (score > best_score) {
         best_score = score;
         best_a = a;

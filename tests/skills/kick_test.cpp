@@ -6,6 +6,7 @@
 
 #include "physics/ball_model.h"
 #include "skills/kick.h"
+#include "rcss/sexp.h"
 #include "skills/sim.h"
 
 namespace parallax::skills {
@@ -113,6 +114,28 @@ TEST(HoldBall, KeepsTheBallKickableAndAwayFromTheOpponent) {
     EXPECT_GT((sim.ball.pos - opp).norm(), 1.085 + 0.5) << "cycle " << i;
   }
   EXPECT_LT(sim.ball.pos.x(), sim.self.pos.x());  // on the side away from him
+}
+
+TEST(HoldBall, LeavesRoomForTheKickNoiseOfAMovingBall) {
+  // A noisy kicker (kick_rand 0.2, the hetero types' largest) stops a ball rolling past at 1 m a
+  // cycle, an opponent 4 m off: the held ball's noise-free spot plus the kick's noise disc stays
+  // inside the kickable area (the outer ring, chosen for the room from the opponent, would not).
+  Sim sim;
+  sim.type.kick_rand = 0.2;
+  sim.ball.pos = Vec2(0.5, -0.3);
+  sim.ball.vel = Vec2(0.0, 1.0);
+  sim.opponents.push_back({Vec2(4.0, 0.0), 1.085});
+  const auto c = hold_ball(sim.ctx());
+  ASSERT_TRUE(c);
+  const auto e = rcss::read_sexp(c->text);
+  ASSERT_TRUE(e.value);
+  const double power = *e.value->items[1].number(), dir = *e.value->items[2].number();
+  const Vec2 accel = physics::kick_accel(sim.sp, sim.type, sim.self, sim.ball, power, dir);
+  const double noise = physics::kick_max_rand(sim.sp, sim.type, sim.self, sim.ball, power);
+  const Vec2 next_ball = sim.ball.pos + sim.ball.vel + accel;
+  const Vec2 next_self = sim.self.pos + sim.self.vel;
+  EXPECT_LE((next_ball - next_self).norm() + noise, sim.type.kickable_area(sim.sp));
+  EXPECT_GT((next_ball - next_self).norm(), sim.type.player_size + sim.sp.ball_size);
 }
 
 }  // namespace
