@@ -22,7 +22,11 @@ struct LookNeeds {
   int mark_opponent = -1;  // index into wm.opponents() of the opponent we mark (-1: none)
   bool we_attack = false;  // we have the ball or win it first
   bool goalie_guard = false;  // the goalie with the ball near our goal: the ball above all
+  bool on_ball = false;  // in play, the ball at our feet or ours within kOnBallSoonCycles
 };
+
+// Cycles to the ball within which the fastest of us counts as on the ball (LookNeeds::on_ball).
+inline constexpr int kOnBallSoonCycles = 2;
 
 // The weights (see look.cpp for the numbers and why); the ball only while ball_tracked.
 std::vector<ViewTarget> view_targets(const world::WorldModel& wm, const LookNeeds& needs);

@@ -475,6 +475,11 @@ std::vector<rcss::Command> TeamDecision::look_commands(const world::WorldModel& 
     // the cycle after the kick, not two later.
     needs.goalie_guard = g.goalie() && g.play_mode().kind == PlayModeKind::kPlayOn &&
                          wm.ball().info_age() <= 3 && geom::dist(wm.ball().pos, kOurGoal) < kGoalieNarrowDistance;
+    if (g.play_mode().kind == PlayModeKind::kPlayOn) {
+      int my_cycles = -1;
+      const int ahead = teammates_ahead(&my_cycles);
+      needs.on_ball = wm.ball_kickable() || (ahead == 0 && my_cycles >= 0 && my_cycles <= kOnBallSoonCycles);
+    }
     const std::vector<ViewTarget> targets = view_targets(wm, needs);
     ViewSetup setup;
     setup.self = self.pos;
@@ -492,6 +497,12 @@ std::vector<rcss::Command> TeamDecision::look_commands(const world::WorldModel& 
     if (needs.goalie_guard && neck_can_hold(geom::dir_deg(wm.ball().pos - self.pos), body_next, rcss::ViewWidth::kNarrow,
                                             sp.visible_angle, sp.minneckang, sp.maxneckang))
       setup.normal_ok = setup.wide_ok = false;
+    // On the ball, or about to be: a see every cycle (the narrow view; the ball within the
+    // visible distance is in every see, in the cone or not), as HELIOS's View_Synch. Left to the
+    // planner, our field players had the wide view in force at 65 % of their kicks (s20e, match
+    // 1): ball and body a cycle or two old, 76 kicks a match refused by the server (the ball out
+    // of reach) and one kick in ten sent 8 degrees or more off its aim.
+    if (needs.on_ball) setup.normal_ok = setup.wide_ok = false;
     const ViewPlan plan = plan_view(setup, targets);
     want = plan.neck;
     width = plan.width;

@@ -2,6 +2,7 @@
 // after it was lost (rather than sweeping away from it), and a sweep once it is long gone.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 
 #include "support/server_messages.h"
@@ -90,6 +91,47 @@ TEST(ViewWidth, TheGoalieNarrowsHisViewWithTheBallNearOurGoal) {
     return changes;
   };
   EXPECT_EQ(narrowed(seeing_ball(1, true, {-50, 0}, {-30, 5})), 1);
+}
+
+// A field player in play with the wide view in force (a see every third cycle).
+world::WorldModel wide_view_with_ball_at(const geom::Vec2& me, const geom::Vec2& ball) {
+  world::WorldModel wm("Parallax");
+  wm.on_message(parse("(init l 7 play_on)"));
+  auto wide_sb = [](int t) {
+    std::string s = sb(t);
+    const std::string from = "(view_mode high normal)";
+    return s.replace(s.find(from), from.size(), "(view_mode high wide)");
+  };
+  // Teammates and opponents all round him, far apart: more to see than a narrow cone holds.
+  std::string players;
+  for (int k = 0; k < 8; ++k) {
+    const double dir = -160.0 + 40.0 * k, dist = 8.0 + 2.0 * k;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " ((p \"%s\" %d) %.1f %.0f)", k % 2 ? "Parallax" : "Other", 2 + k, dist, dir);
+    players += buf;
+  }
+  for (int t = 1; t <= 3; ++t) {
+    wm.on_message(parse(wide_sb(t)));
+    std::string see = make_see(t, me, 0.0, ball);
+    see.insert(see.size() - 1, players);
+    wm.on_message(parse(see));
+  }
+  return wm;
+}
+
+TEST(ViewWidth, OnTheBallAFieldPlayerSeesEveryCycle) {
+  // With the ball at his feet (or his within two cycles) the ball and his body must be fresh at
+  // the kick: the narrow view, a see every cycle.
+  auto narrowed = [](const world::WorldModel& wm) {
+    TeamDecision d(FormationSet::builtin());
+    int changes = 0;
+    for (const auto& c : d.decide(wm)) changes += c.text.rfind("(change_view narrow", 0) == 0;
+    return changes;
+  };
+  const geom::Vec2 me(10.0, -5.0);
+  ASSERT_TRUE(wide_view_with_ball_at(me, me + geom::Vec2(0.6, 0.0)).ball_kickable());
+  EXPECT_EQ(narrowed(wide_view_with_ball_at(me, me + geom::Vec2(0.6, 0.0))), 1);
+  EXPECT_EQ(narrowed(wide_view_with_ball_at(me, me + geom::Vec2(1.8, 0.3))), 1);
 }
 
 }  // namespace
