@@ -12,11 +12,19 @@
 
 #include "geom/angle.h"
 #include "geom/vec2.h"
+#include "rcss/commands.h"
 #include "rcss/landmarks.h"
 #include "rcss/parser.h"
 #include "world/vision_band.h"
 
 namespace parallax::test {
+
+// True when `cmds` hold a command of kind `k`.
+inline bool has(const std::vector<rcss::Command>& cmds, rcss::CommandKind k) {
+  for (const auto& c : cmds)
+    if (c.kind == k) return true;
+  return false;
+}
 
 inline rcss::Message parse(const std::string& s) {
   auto r = rcss::parse_message(s);

@@ -81,15 +81,17 @@ world::WorldModel seeing_ball(int unum, bool goalie, const geom::Vec2& me, const
   return wm;
 }
 
+// The changes to the narrow view a fresh decision sends for `wm`.
+int narrowed(const world::WorldModel& wm) {
+  TeamDecision d(FormationSet::builtin());
+  int changes = 0;
+  for (const auto& c : d.decide(wm)) changes += c.text.rfind("(change_view narrow", 0) == 0;
+  return changes;
+}
+
 TEST(ViewWidth, TheGoalieNarrowsHisViewWithTheBallNearOurGoal) {
   // The decision sends the change to narrow once, while the server still reports the normal
   // width.
-  auto narrowed = [](const world::WorldModel& wm) {
-    TeamDecision d(FormationSet::builtin());
-    int changes = 0;
-    for (const auto& c : d.decide(wm)) changes += c.text.rfind("(change_view narrow", 0) == 0;
-    return changes;
-  };
   EXPECT_EQ(narrowed(seeing_ball(1, true, {-50, 0}, {-30, 5})), 1);
 }
 
@@ -122,12 +124,6 @@ world::WorldModel wide_view_with_ball_at(const geom::Vec2& me, const geom::Vec2&
 TEST(ViewWidth, OnTheBallAFieldPlayerSeesEveryCycle) {
   // With the ball at his feet (or his within two cycles) the ball and his body must be fresh at
   // the kick: the narrow view, a see every cycle.
-  auto narrowed = [](const world::WorldModel& wm) {
-    TeamDecision d(FormationSet::builtin());
-    int changes = 0;
-    for (const auto& c : d.decide(wm)) changes += c.text.rfind("(change_view narrow", 0) == 0;
-    return changes;
-  };
   const geom::Vec2 me(10.0, -5.0);
   ASSERT_TRUE(wide_view_with_ball_at(me, me + geom::Vec2(0.6, 0.0)).ball_kickable());
   EXPECT_EQ(narrowed(wide_view_with_ball_at(me, me + geom::Vec2(0.6, 0.0))), 1);

@@ -9,15 +9,10 @@
 namespace parallax::tactics {
 namespace {
 
+using test::has;
 using test::make_see;
 using test::parse;
 using test::sb;
-
-bool has(const std::vector<rcss::Command>& cmds, rcss::CommandKind k) {
-  for (const auto& c : cmds)
-    if (c.kind == k) return true;
-  return false;
-}
 
 TEST(RefusedKick, ThePlayerStepsAtTheBallInsteadOfKickingAgain) {
   const geom::Vec2 me(-10.0, 5.0), ball = me + geom::Vec2(0.9, 0.0);

@@ -14,15 +14,10 @@
 namespace parallax::tactics {
 namespace {
 
+using test::has;
 using test::make_see;
 using test::parse;
 using test::sb;
-
-bool has(const std::vector<rcss::Command>& cmds, rcss::CommandKind k) {
-  for (const auto& c : cmds)
-    if (c.kind == k) return true;
-  return false;
-}
 
 // Where an on-ball decision's event ("onball ... to (x y) ...") aims, if it says.
 std::optional<geom::Vec2> onball_target(const std::string& onball) {

@@ -83,19 +83,25 @@ TEST(WorldModel, UnseenBallInsideTheViewConeIsMovedOut) {
   EXPECT_GT(std::fabs(geom::normalize_deg(geom::dir_deg(rel) - wm.self().head())), 59.0);
 }
 
+// Four cycles of play, each with a see of the flags and the ball from `me`, no commands.
+WorldModel seen_for_four_cycles(Estimator e, const geom::Vec2& me, const geom::Vec2& ball) {
+  WorldModel wm("Parallax", WorldModelConfig{e});
+  wm.on_message(parse("(init l 7 play_on)"));
+  for (int t = 1; t <= 4; ++t) {
+    wm.on_message(parse(sb(t)));
+    wm.on_message(parse(make_see(t, me, 0.0, ball)));
+    wm.on_commands_sent({});
+  }
+  return wm;
+}
+
 TEST(WorldModel, OurOwnKickMovesTheBallEstimateBeforeItIsSeenAgain) {
   // The ball at rest 0.6 m ahead; we kick it (100, 0) and the next cycle brings no see: the
   // estimate has the kick's velocity (rcssserver: accel = power * kick rate along the body,
   // then the step and the decay), not a ball still at our feet.
   const geom::Vec2 me(0.0, 0.0), ball(0.6, 0.0);
   for (auto e : {Estimator::kBaseline, Estimator::kDenoiser}) {
-    WorldModel wm("Parallax", WorldModelConfig{e});
-    wm.on_message(parse("(init l 7 play_on)"));
-    for (int t = 1; t <= 4; ++t) {
-      wm.on_message(parse(sb(t)));
-      wm.on_message(parse(make_see(t, me, 0.0, ball)));
-      wm.on_commands_sent({});
-    }
+    WorldModel wm = seen_for_four_cycles(e, me, ball);
     ASSERT_TRUE(wm.ball_kickable());
     const auto& sp = wm.game().server();
     physics::PlayerState self;
@@ -120,13 +126,7 @@ TEST(WorldModel, AKickTheServerRefusedNeitherMovesTheBallNorLeavesItKickable) {
   // for kickable again until a see shows it.
   const geom::Vec2 me(0.0, 0.0), ball(0.9, 0.0);
   for (auto e : {Estimator::kBaseline, Estimator::kDenoiser}) {
-    WorldModel wm("Parallax", WorldModelConfig{e});
-    wm.on_message(parse("(init l 7 play_on)"));
-    for (int t = 1; t <= 4; ++t) {
-      wm.on_message(parse(sb(t)));
-      wm.on_message(parse(make_see(t, me, 0.0, ball)));
-      wm.on_commands_sent({});
-    }
+    WorldModel wm = seen_for_four_cycles(e, me, ball);
     ASSERT_TRUE(wm.ball_kickable());
     const geom::Vec2 before = wm.ball().pos;
     wm.on_commands_sent({rcss::cmd::kick(100, 0)});
