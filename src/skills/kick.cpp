@@ -143,6 +143,7 @@ std::optional<rcss::Command> hold_ball(const SkillContext& ctx, const KickOption
   const Vec2 next = p.pos + p.vel;
   const double inner = ctx.type.player_size + ctx.sp.ball_size + opt.safety_margin;
   const double outer = ctx.type.kickable_area(ctx.sp) - opt.safety_margin;
+  const double reach = ctx.type.kickable_area(ctx.sp) - kHoldEdgeMargin;  // noise counted
   double best_score = -1e9;
   Vec2 best_a = Vec2::Zero();
   bool found = false;
@@ -165,7 +166,7 @@ std::optional<rcss::Command> hold_ball(const SkillContext& ctx, const KickOption
       const double spread = kick_max_rand(ctx.sp, ctx.type, p, ctx.ball, a.norm() / rate) +
                             ctx.sp.ball_rand * std::sqrt(2.0) * (ctx.ball.vel + a).norm() +
                             kHoldVelocityError * ctx.ball.vel.norm();
-      if (r + spread > ctx.type.kickable_area(ctx.sp) - kHoldEdgeMargin) score -= kHoldUnsafe;
+      if (r + spread > reach) score -= kHoldUnsafe;
       if (score > best_score) {
         best_score = score;
         best_a = a;
