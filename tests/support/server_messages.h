@@ -157,12 +157,14 @@ inline std::string sb(int t) {
   return buf;
 }
 
-// The same with the kick counter at `kicks` (the server counts the kicks it carried out).
-inline std::string sb_kicks(int t, int kicks) {
+// The same with one of its parts (`from`, as kSb prints it) replaced by `to`.
+inline std::string sb_with(int t, const std::string& from, const std::string& to) {
   std::string s = sb(t);
-  const std::string from = "(kick 0)";
-  return s.replace(s.find(from), from.size(), "(kick " + std::to_string(kicks) + ")");
+  return s.replace(s.find(from), from.size(), to);
 }
+
+// The same with the kick counter at `kicks` (the server counts the kicks it carried out).
+inline std::string sb_kicks(int t, int kicks) { return sb_with(t, "(kick 0)", "(kick " + std::to_string(kicks) + ")"); }
 
 // The same with the focus point at `dist` and `dir` (degrees, relative to the neck).
 inline std::string sb_focus(int t, double dist, double dir) {

@@ -2,7 +2,6 @@
 // after it was lost (rather than sweeping away from it), and a sweep once it is long gone.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <cstdlib>
 
 #include "support/server_messages.h"
@@ -99,24 +98,13 @@ TEST(ViewWidth, TheGoalieNarrowsHisViewWithTheBallNearOurGoal) {
 world::WorldModel wide_view_with_ball_at(const geom::Vec2& me, const geom::Vec2& ball) {
   world::WorldModel wm("Parallax");
   wm.on_message(parse("(init l 7 play_on)"));
-  auto wide_sb = [](int t) {
-    std::string s = sb(t);
-    const std::string from = "(view_mode high normal)";
-    return s.replace(s.find(from), from.size(), "(view_mode high wide)");
-  };
   // Teammates and opponents all round him, far apart: more to see than a narrow cone holds.
-  std::string players;
-  for (int k = 0; k < 8; ++k) {
-    const double dir = -160.0 + 40.0 * k, dist = 8.0 + 2.0 * k;
-    char buf[96];
-    std::snprintf(buf, sizeof buf, " ((p \"%s\" %d) %.1f %.0f)", k % 2 ? "Parallax" : "Other", 2 + k, dist, dir);
-    players += buf;
-  }
+  std::vector<test::SeenPlayer> players;
+  for (int k = 0; k < 8; ++k)
+    players.push_back({k % 2 ? "Parallax" : "Other", 2 + k, me + geom::polar(8.0 + 2.0 * k, -160.0 + 40.0 * k)});
   for (int t = 1; t <= 3; ++t) {
-    wm.on_message(parse(wide_sb(t)));
-    std::string see = make_see(t, me, 0.0, ball);
-    see.insert(see.size() - 1, players);
-    wm.on_message(parse(see));
+    wm.on_message(parse(test::sb_with(t, "(view_mode high normal)", "(view_mode high wide)")));
+    wm.on_message(parse(test::add_players(make_see(t, me, 0.0, ball), me, 0.0, players)));
   }
   return wm;
 }
