@@ -20,12 +20,18 @@ constexpr double kForwardsMarkX = -15.0;
 // Cycles of lookahead last cycle's presser and cover are given to keep their tasks.
 constexpr int kPressKeepCycles = 2;
 constexpr double kDribbleSpeed = 0.7;   // m per cycle of an opponent dribbling at our goal
-constexpr double kMaxDribbleSpeed = 1.0;  // the fastest dribble we plan for
+// The fastest dribble we plan for: a dribbler's own speed is near his top (1.0-1.2 m a cycle)
+// in the cycles he dashes, but the kicks in between cost him; HELIOS's wingers make 0.8-0.9 m a
+// cycle along the line. Planned at 1.0, nobody of ours (1.0 m a cycle here) ever got in front.
+constexpr double kMaxDribbleSpeed = 0.9;
 constexpr double kRunSpeed = 1.0;       // m per cycle of ours running
 constexpr int kMaxPressLookahead = 30;
 // A holder moving this fast (m a cycle) dribbles where he is going, not at our goal.
 constexpr double kMovingHolder = 0.3;
 constexpr double kMaxRunAhead = 20.0;  // metres of such a run we look ahead
+// Meeting a moving holder on his run counts as this many cycles later than standing goal-side of
+// him then: the block is preferred, the meeting taken when it comes much sooner.
+constexpr int kMeetPenalty = 3;
 constexpr double kGoalLine = 52.5, kTouchLine = 34.0;
 // A defender whose formation place with the ball on the centre spot is this close to the middle
 // is a centre back.
@@ -60,12 +66,33 @@ int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2
     if (dir.y() > 1e-9) run_len = std::min(run_len, (kTouchLine - holder.y()) / dir.y());
     run_len = std::max(0.0, run_len);
   }
+  // One cycle to turn, then about a metre a cycle.
+  auto in_time = [&](const Vec2& q, int k) { return geom::dist(from, q) / kRunSpeed + 1.0 <= their_cycles + k; };
   Vec2 p = holder;
   int k = 0;
   for (; k <= kMaxPressLookahead; ++k) {
     p = blocking_point(holder + dir * std::min(run_len, speed * k), kOurGoal, kPressDistance);
-    // One cycle to turn, then about a metre a cycle.
-    if (geom::dist(from, p) / kRunSpeed + 1.0 <= their_cycles + k) break;
+    if (in_time(p, k)) break;
+  }
+  if (run.norm() >= kMovingHolder) {
+    // A moving holder may also be met on his run, at the ball: a player level with a winger
+    // racing down the touch line cannot get a step goal-side of him in time, but can close him
+    // down from the side. Without this a presser 15 m behind kept the task (nobody got in front
+    // within the lookahead: a tie) while a back level with the winger, 4 m inside, ran beside
+    // him as the cover from the halfway line to our byline (s21h, match 1, cycles 389-447).
+    for (int m = 0; m + kMeetPenalty < k && m <= kMaxPressLookahead; ++m) {
+      const Vec2 q = holder + dir * std::min(run_len, speed * m);
+      if (in_time(q, m)) {
+        k = m + kMeetPenalty;
+        p = q;
+        break;
+      }
+    }
+  }
+  if (k > kMaxPressLookahead) {
+    // Nobody of this lookahead gets there: the nearer to the holder ranks first. As a tie, last
+    // cycle's presser had kept the task from 15 m behind the winger.
+    k = kMaxPressLookahead + 1 + static_cast<int>(geom::dist(from, holder));
   }
   if (spot) *spot = p;
   return k;

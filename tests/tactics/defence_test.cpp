@@ -34,6 +34,29 @@ TEST(PressPlan, GoalSidePlayerPressesInFrontOfTheDribbleTheSameForEveryOrder) {
   EXPECT_GT(press_lookahead(Vec2(-16.0, 5.5), holder, 2, nullptr), press_lookahead(Vec2(-27.0, 4.0), holder, 2, nullptr));
 }
 
+TEST(PressPlan, AWingerRacingDownTheLineIsMetByTheBackLevelWithHim) {
+  // A winger dashing along our touch line (1.1 m a cycle as seen, about 0.9 as he kicks and
+  // runs): back 5 level with him 4 m inside meets him on his run; midfielder 8 chases 15 m
+  // behind and never gets there. 5 presses, towards a point on the winger's run, even against
+  // last cycle's plan giving the task to 8.
+  const Vec2 holder(-17.0, 27.0);
+  const Vec2 run(-1.1, 0.0);
+  const std::vector<std::pair<int, Vec2>> ours{{5, Vec2(-15.6, 25.4)}, {8, Vec2(-2.0, 15.0)}};
+  Vec2 spot;
+  const int k5 = press_lookahead(Vec2(-15.6, 25.4), holder, 0, &spot, run);
+  EXPECT_LE(k5, 30);  // within the lookahead (planned at 1.0 m a cycle: never)
+  EXPECT_GT(press_lookahead(Vec2(-2.0, 15.0), holder, 0, nullptr, run), k5 + 10);
+  PressPlan before;
+  before.presser = 8;
+  const PressPlan plan = plan_press(ours, holder, 0, before, run);
+  EXPECT_EQ(plan.presser, 5);
+  EXPECT_LT(plan.press_point.x(), holder.x() - 5.0);
+  // Standing still, the same holder is pressed from goal-side as before (no meeting).
+  Vec2 still_spot;
+  press_lookahead(Vec2(-15.6, 25.4), holder, 0, &still_spot);
+  EXPECT_LT(geom::dist(still_spot, kOurGoal), geom::dist(holder, kOurGoal));
+}
+
 TEST(PressPlan, LastCyclesPresserKeepsTheTaskUnlessClearlySlower) {
   const Vec2 holder(-20.0, 5.0);
   const std::vector<std::pair<int, Vec2>> ours{{3, Vec2(-27.0, 4.0)}, {5, Vec2(-28.0, 7.0)}, {2, Vec2(-40.0, -12.0)}};
