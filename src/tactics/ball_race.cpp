@@ -98,13 +98,13 @@ RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_v
       if (closed) continue;
       if (p.teammate) {
         if (!opt.mates || r.mate >= 0 || p.offside || step < opt.mate_min_step) continue;
-        if (can_reach_from(p, from, b, t, -p.uncertainty)) {
+        if (can_reach_from(p, from, b, t - opt.mate_reaction, -p.uncertainty)) {
           r.mate = i;
           r.mate_cycle = t;
           r.mate_ball = b;
         }
       } else {
-        if (r.opp >= 0) continue;
+        if (r.opp >= 0 || (t == 0 && opt.contest_now)) continue;
         // Before anybody has moved (a kick this cycle) only an opponent who has the ball in his
         // control now plays it: it is gone before he can step to it, and the region of where he
         // may be grows only as he moves. Counted with that region, a HELIOS player 1.1-2 m off
@@ -124,6 +124,16 @@ RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_v
     if (first >= 0 && t >= first + opt.follow) break;
   }
   return r;
+}
+
+int cycles_to_leave(const Vec2& pos, const Vec2& vel, double decay, double ball_size, int max_cycles) {
+  Vec2 b = pos, v = vel;
+  for (int t = 1; t <= max_cycles && v.squaredNorm() > 1e-4; ++t) {
+    b += v;
+    v *= decay;
+    if (std::fabs(b.x()) > 52.5 + ball_size || std::fabs(b.y()) > 34.0 + ball_size) return t;
+  }
+  return -1;
 }
 
 double margin_probability(double margin) { return 1.0 / (1.0 + std::exp(-1.6 * (margin - 0.5))); }

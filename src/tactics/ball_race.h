@@ -74,6 +74,13 @@ struct RaceOptions {
   // Cycles the ball travels before a teammate may take it: one standing by the kick (two of ours
   // at the ball) does not receive a kick meant to travel, he has no cycle to see it coming.
   int mate_min_step = 0;
+  // Cycles a teammate loses before he runs for a kicked ball: he learns of the kick from the
+  // kicker's say or his next look at the ball, a cycle on at best.
+  int mate_reaction = 0;
+  // An opponent who has the ball in his control now does not take it before the kick: the kick is
+  // contested, and the server sums the kicks of one cycle (Ball::push), so ours goes on its way
+  // as much as his (the caller weighs that chance).
+  bool contest_now = false;
   // Our goal kick: nobody plays the ball before it leaves our penalty area (the mode stays
   // goal_kick until then: our players keep their set-play places, an opponent's touch has it
   // retaken). Without it the race gave the goalie's pass to a teammate it passed 2 m from in
@@ -89,6 +96,10 @@ bool can_reach_from(const RacePlayer& p, const Vec2& from, const Vec2& b, int t,
 
 RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_vel,
                 const RaceOptions& opt = {});
+
+// Cycles until a ball at `pos` moving with `vel` (decaying by `decay` a cycle) is first beyond a
+// line of the pitch by more than `ball_size`; -1 if it stops inside or stays in for `max_cycles`.
+int cycles_to_leave(const Vec2& pos, const Vec2& vel, double decay, double ball_size, int max_cycles = 60);
 
 // Success chance of a ball that a teammate controls `margin` cycles before any opponent (a
 // logistic; 0.31 at a tie, 0.69 at one cycle, 0.92 at two).

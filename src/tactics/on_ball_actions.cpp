@@ -23,12 +23,18 @@ constexpr double kMarginLossPerCycle = 0.15;
 // "receive" a 30 m pass at once (chance 1, worth the ball where it was); 32 of those 87 balls
 // went to them.
 constexpr int kMateMinStep = 2;
+// A receiver who must run for the ball starts a cycle after the kick (he hears of it or sees it
+// then): kicks into space raced to a teammate 2 m off the ball's path at 0.99 went past him and
+// out (s22a, match 2, cycle 1393: the ball at 2 m a cycle, he a step behind it).
+constexpr int kMateReaction = 1;
 // A kick of several kicks first moves the ball to a point round us; with our estimates' errors
 // that kick let the ball escape in 122 of 555 two-kick passes, clearances and through balls
 // (s17d: 1.29 m from us after it, 89 degrees off the aim, a median): the chance it works is
 // that much less.
 constexpr double kMultiKickEscape = 0.2;
+constexpr double kContestedKick = 0.5;  // a kick with an opponent's at the same ball goes our way
 constexpr double kDribbleLead = 0.4;     // the dribbled ball ends this far ahead of us
+constexpr double kDribbleLineMargin = 2.0;  // a dribble ends at least this far inside the lines
 constexpr double kTackleExtra = 0.5;     // a dribble must also stay out of tackle range
 constexpr double kHoldCost = 2.0;        // what holding the ball a cycle gives away
 // ... and more for every cycle already held: unpressed, holding beat every pass and dribble,
@@ -104,11 +110,23 @@ OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallK
   ro.delay = a.kicks - 1 + later_delay(state);
   ro.skip = state.holder;
   ro.mate_min_step = kMateMinStep;
+  ro.mate_reaction = kMateReaction;
   ro.our_area_closed = state.goal_kick;
   const Vec2 vel = geom::polar(speed, dir);
   if (after_touch) ++ro.delay;
-  const RaceResult r = after_touch ? race(field, state.ball + vel, vel * field.sp->ball_decay, ro)
-                                   : race(field, state.ball, vel, ro);
+  const Vec2 start = after_touch ? Vec2(state.ball + vel) : state.ball;
+  const Vec2 start_vel = after_touch ? Vec2(vel * field.sp->ball_decay) : vel;
+  RaceResult r = race(field, start, start_vel, ro);
+  // An opponent with the ball in his control too: both kick this cycle. Raced as if he did not
+  // win it at once, and only half of such kicks taken to go our way; the rest lost where it is.
+  // Counted as his at once, every kick had chance 0, and a hold at 0.02 beat a clearance: pressed
+  // with the ball in our third, holders held 3.3 times a match, losing it there with a goal
+  // against following 1.1 times a match (s22a + s22b).
+  const bool contested = !after_touch && ro.delay == 0 && r.opp >= 0 && r.opp_cycle == 0;
+  if (contested) {
+    ro.contest_now = true;
+    r = race(field, start, start_vel, ro);
+  }
   const bool out = r.opp < 0 && r.out_cycle >= 0 && (r.mate < 0 || r.out_cycle < r.mate_cycle);
   if (r.mate >= 0) {
     // Followed for ro.follow cycles after the first arrival: an opponent not found by then is
@@ -118,6 +136,13 @@ OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallK
     // margin for every cycle it takes.
     a.chance = margin_probability(margin - kMarginLossPerCycle * r.mate_cycle);
     if (kicks > 1) a.chance *= 1.0 - kMultiKickEscape;
+    // A ball that leaves the pitch soon after he is to reach it goes out if he is late: the
+    // receiver's timing is as uncertain as the opponents'. Without this, kicks into space raced
+    // to a teammate at 0.9 or more went out for their kick-in 16 % of the time (s21h, 10
+    // matches: 4.8 a match, passes 4.5, dribbles 4.3; 13-17 % of their kick-ins in our half
+    // were followed by a goal).
+    const int leave = cycles_to_leave(start, start_vel, field.sp->ball_decay, field.sp->ball_size);
+    if (leave >= 0) a.chance *= margin_probability(leave + ro.delay - r.mate_cycle);
     a.next_holder = r.mate;
     a.cycles = r.mate_cycle;
     a.end = r.mate_ball;
@@ -134,6 +159,13 @@ OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallK
   // A ball on its way into our goal that its receiver misses goes in: a tackle deflected at our
   // goalie (judged 0.77 to reach him) rolled past him into the net (s16d, match 6).
   if (heads_into_our_goal(state.ball, vel, field.sp->ball_decay)) a.failure_value = -FieldValue::kGoal;
+  if (contested) {
+    const double kept = a.chance;
+    a.chance = kContestedKick * kept;
+    const double lost_here = loss_value(state.ball, false);
+    a.failure_value = (kContestedKick * (1.0 - kept) * a.failure_value + (1.0 - kContestedKick) * lost_here) /
+                      std::max(1e-9, 1.0 - a.chance);
+  }
   a.value = a.chance * a.success_value + (1.0 - a.chance) * a.failure_value;
   return a;
 }
@@ -176,7 +208,9 @@ OnBallAction evaluate_dribble(const RaceField& field, const HolderState& state, 
   a.target = a.end;
   a.cycles = steps;
   const double one = one_kick_speed(sp, state.ball_vel, state.kick_accel, dir);
-  if (speed > one || !in_pitch(a.end, 1.0)) {  // not one kick, or off the pitch: not a dribble
+  // Not one kick, or ending near a line (the kick's noise and our trap put 12 % of those ending
+  // within 2 m of one out, s21h): not a dribble.
+  if (speed > one || !in_pitch(a.end, kDribbleLineMargin)) {
     a.chance = 0.0;
     a.lost_at = state.ball;
     a.failure_value = loss_value(state.ball, false);

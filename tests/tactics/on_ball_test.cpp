@@ -55,6 +55,42 @@ TEST(BallRace, BallPathAndFirstArrivalsFollowTheServerStep) {
   (void)o;
 }
 
+TEST(BallRace, ABallLeavesThePitchTheCycleItIsBeyondALine) {
+  // Towards the touch line at 1 m a cycle from y = 30: 33.65 after four steps, 34.43 after five
+  // (the line and the ball's radius: 34.085). Along the pitch it stops 16.7 m on, inside.
+  EXPECT_EQ(cycles_to_leave(Vec2(0, 30), Vec2(0, 1.0), kSp.ball_decay, kSp.ball_size), 5);
+  EXPECT_EQ(cycles_to_leave(Vec2(0, -30), Vec2(0, -1.0), kSp.ball_decay, kSp.ball_size), 5);
+  EXPECT_EQ(cycles_to_leave(Vec2(0, 0), Vec2(1.0, 0), kSp.ball_decay, kSp.ball_size), -1);
+  // Along the pitch from x = 40 at 2 m a cycle: 51.7 after seven steps, 53.0 after eight.
+  EXPECT_EQ(cycles_to_leave(Vec2(40, 0), Vec2(2.0, 0), kSp.ball_decay, kSp.ball_size), 8);
+}
+
+TEST(BallRace, AReceiverWhoMustRunStartsACycleAfterTheKick) {
+  // A ball along the x axis at 1.2 m a cycle. A teammate standing on its path, starting a cycle
+  // late, gets it no later than when it comes within his control where he stands; one 6 m off the
+  // path needs a cycle more than when he starts at once.
+  auto ball_x = [](int t) { return 0.5 + 1.2 * (1.0 - std::pow(kSp.ball_decay, t)) / (1.0 - kSp.ball_decay); };
+  int comes = 1;
+  while (12.0 - ball_x(comes) > kType.kickable_area(kSp)) ++comes;
+  Scene s(Vec2(0, 0));
+  const int on_path = s.mate(Vec2(12, 0), 9);
+  RaceOptions ro;
+  ro.skip = 0;
+  ro.mate_reaction = 1;
+  const RaceResult b = race(s.field, Vec2(0.5, 0), Vec2(1.2, 0), ro);
+  ASSERT_EQ(b.mate, on_path);
+  EXPECT_LE(b.mate_cycle, comes);
+  Scene t(Vec2(0, 0));
+  const int off_path = t.mate(Vec2(12, 6), 9);
+  ro.mate_reaction = 0;
+  const RaceResult c = race(t.field, Vec2(0.5, 0), Vec2(1.2, 0), ro);
+  ro.mate_reaction = 1;
+  const RaceResult d = race(t.field, Vec2(0.5, 0), Vec2(1.2, 0), ro);
+  ASSERT_EQ(c.mate, off_path);
+  ASSERT_EQ(d.mate, off_path);
+  EXPECT_GT(d.mate_cycle, c.mate_cycle);
+}
+
 TEST(BallRace, OneKickSpeedAddsToTheBallsVelocity) {
   // From rest: the acceleration limit. A ball already rolling that way goes faster, one rolling
   // against the kick slower, and the ball's top speed caps it.
@@ -115,6 +151,37 @@ TEST(OnBall, ALongerBallWithTheSameMarginIsLessSure) {
   EXPECT_LT(long_pass.chance, short_pass.chance - 0.03);
 }
 
+TEST(OnBall, ABallHeReachesJustBeforeItGoesOutIsLessSure) {
+  // The same kick into space at 60 degrees, a teammate running onto it ten cycles on, nobody else
+  // near: in the middle of the pitch, and 20 m nearer the touch line, where he reaches it a cycle
+  // before it crosses the line. If he is late there it is their kick-in.
+  const Vec2 aim = geom::polar(30.0, 60.0);
+  Scene mid(Vec2(0, 0));
+  const int m1 = mid.mate(Vec2(12, 6), 9);
+  mid.opp(Vec2(-30, -30), 4);
+  Scene wide(Vec2(0, 20));
+  const int m2 = wide.mate(Vec2(12, 26), 9);
+  wide.opp(Vec2(-30, -30), 4);
+  const OnBallAction a = evaluate_kick(mid.field, mid.root, OnBallKind::kSpace, mid.root.ball + aim, 2.0, -1);
+  const OnBallAction b = evaluate_kick(wide.field, wide.root, OnBallKind::kSpace, wide.root.ball + aim, 2.0, -1);
+  ASSERT_EQ(a.next_holder, m1);
+  ASSERT_EQ(b.next_holder, m2);
+  ASSERT_EQ(a.cycles, b.cycles);
+  EXPECT_EQ(cycles_to_leave(wide.root.ball, geom::polar(2.0, 60.0), kSp.ball_decay, kSp.ball_size), b.cycles + 1);
+  EXPECT_GT(a.chance, 0.9);
+  EXPECT_NEAR(b.chance, a.chance * margin_probability(1.0), 1e-9);
+}
+
+TEST(OnBall, ADribbleDoesNotEndNextToALine) {
+  // Along the touch line 1.5 m inside it: no dribble; 3 m inside, the same one is fine.
+  Scene s(Vec2(0, 32.5), 0.0);
+  s.opp(Vec2(-30, -30), 4);
+  EXPECT_LT(evaluate_dribble(s.field, s.root, 0.0, 8).value, -1e8);
+  Scene t(Vec2(0, 31.0), 0.0);
+  t.opp(Vec2(-30, -30), 4);
+  EXPECT_GT(evaluate_dribble(t.field, t.root, 0.0, 8).chance, 0.9);
+}
+
 TEST(OnBall, APassOfSeveralKicksIsLessSure) {
   // The same open pass, in one kick from a well-placed ball and in two from a ball that gives
   // one kick little: the first of two kicks let the ball escape in a fifth of our two-kick
@@ -158,10 +225,16 @@ TEST(OnBall, AKickLeavesAnOpponentBesideTheBallWhoCannotPlayItNow) {
   EXPECT_EQ(pass.kicks, 1);
   EXPECT_EQ(pass.next_holder, m);
   EXPECT_GT(pass.chance, 0.9);
-  // The ball in his control now (0.9 m from it): he plays it as we kick.
+  // The ball in his control now (0.9 m from it): he kicks it as we do, the server sums the two
+  // kicks, and ours goes its way about half the time; the rest is lost where the ball is. That
+  // still beats holding it beside him.
   s.field.players.back().pos = Vec2(1.3, -0.6);
   const OnBallAction contested = evaluate_kick(s.field, s.root, OnBallKind::kPass, Vec2(-6, 10), 1.7, m);
-  EXPECT_LT(contested.chance, 0.1);
+  EXPECT_NEAR(contested.chance, 0.5 * pass.chance, 0.05);
+  EXPECT_EQ(contested.next_holder, m);
+  const OnBallAction hold_there = evaluate_hold(s.field, s.root);
+  EXPECT_LT(hold_there.chance, 0.1);
+  EXPECT_GT(contested.value, hold_there.value);
   // Holding the ball beside him is no safer than it was: he gets to it next cycle.
   s.field.players.back().pos = Vec2(1.4, -1.0);
   EXPECT_LT(evaluate_hold(s.field, s.root).chance, 0.5);
@@ -320,10 +393,10 @@ TEST(OnBall, ATeammateRunningAwayIsRacedFacingHisRun) {
   // A pass across his run: with his body unknown the race gives him one turn; facing his run at
   // full speed a turn gets him only 30 degrees round, and he gets the ball later.
   Scene s(Vec2(0, 0));
-  const int m = s.mate(Vec2(2, 10), 9);
+  const int m = s.mate(Vec2(2, 11), 9);
   s.field.players[static_cast<std::size_t>(m)].vel = Vec2(0.0, -1.0);
   s.opp(Vec2(17, 15), 4);
-  const Vec2 lead(8.0, 12.0);
+  const Vec2 lead(8.0, 13.0);
   const OnBallAction unknown = evaluate_kick(s.field, s.root, OnBallKind::kPass, lead, 2.0, m);
   s.field.players[static_cast<std::size_t>(m)].body = -90.0;
   const OnBallAction facing = evaluate_kick(s.field, s.root, OnBallKind::kPass, lead, 2.0, m);
