@@ -341,7 +341,8 @@ rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem, std::
   // Near enough to shoot: the spot with the best worst-case margin over the goal mouth, for
   // either way he may face; he turns round only for a clear gain (a turn costs a cycle).
   const long now = g.cycles_sensed();
-  const GuardSpot keep = minimax_guard(ball, mem.guard_body, mem.reach);
+  const MinimaxGuardOptions band = guard_band(ball);
+  const GuardSpot keep = minimax_guard(ball, mem.guard_body, mem.reach, band);
   // He faces the way from which he can see the ball; otherwise the other way is weighed every
   // 4th cycle (the search costs about 0.3 ms a way).
   const double ball_dir = geom::dir_deg(wm.ball().pos - wm.self().pos);
@@ -352,7 +353,7 @@ rcss::Command goalie_guard(const world::WorldModel& wm, GoalieMemory& mem, std::
   };
   const bool must_turn = !sees_ball(mem.guard_body) && sees_ball(-mem.guard_body);
   const bool may_turn = must_turn || (now - mem.guard_turned >= kTurnRoundHold && now % 4 == 0 && sees_ball(-mem.guard_body));
-  const GuardSpot other = may_turn ? minimax_guard(ball, -mem.guard_body, mem.reach) : keep;
+  const GuardSpot other = may_turn ? minimax_guard(ball, -mem.guard_body, mem.reach, band) : keep;
   const bool turn_round = must_turn || (may_turn && other.margin > keep.margin + kTurnRoundGain);
   const GuardSpot& spot = turn_round ? other : keep;
   if (turn_round) mem.guard_turned = now;

@@ -18,6 +18,11 @@ bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel) 
 
 using geom::kDeg2Rad;
 using geom::kRad2Deg;
+
+namespace {
+constexpr double kWideBandAngle = 60.0;     // degrees off the goal's axis (guard_band)
+constexpr double kWideBandDistance = 20.0;  // metres from the goal's centre
+}  // namespace
 using physics::PlayerCommand;
 using physics::PlayerState;
 using physics::ReachMode;
@@ -197,6 +202,14 @@ ShotAims::Margins ShotAims::margins(const Vec2& at, double body, const GoalieRea
   }
   out.mean = paths_.empty() ? 0.0 : sum / static_cast<double>(paths_.size());
   return out;
+}
+
+MinimaxGuardOptions guard_band(const Vec2& ball) {
+  MinimaxGuardOptions opt;
+  const Vec2 rel = ball - Vec2(kGoalLineX, 0.0);
+  const double off_axis = kRad2Deg * std::atan2(std::fabs(rel.y()), std::max(rel.x(), 0.0));
+  if (rel.norm() < kWideBandDistance && off_axis >= kWideBandAngle) opt.max_x = kGoalLineX + 1.0;
+  return opt;
 }
 
 GuardSpot minimax_guard(const Vec2& ball, double body, const GoalieReachTable& table,

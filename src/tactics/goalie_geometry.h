@@ -126,6 +126,11 @@ class ShotAims {
   std::vector<std::vector<Vec2>> paths_;
 };
 
+// The band for a ball at `ball`: from a wide angle near our goal line (60 degrees or more off
+// the goal's axis, within 20 m of its centre) he keeps within a metre of the line. Off it there,
+// 25 of 40 shots on target scored, on it 13 of 60 (s21h, s22a, s22b: 30 matches).
+MinimaxGuardOptions guard_band(const Vec2& ball);
+
 // The goalie's spot when the ball is near enough to shoot, for a goalie standing with his body
 // at `body` (+90 or -90, across the goal): of the band min_x <= x <= max_x, |y| <= 7 (0.5 by
 // 0.25 m), the spot with the best worst margin over

@@ -341,6 +341,17 @@ TEST_F(GoalieGuardTest, MinimaxSpotForAWideBallFavoursTheNearPostAndFacesTheFarO
   }
 }
 
+TEST_F(GoalieGuardTest, FromAWideAngleNearTheByLineHeKeepsToHisLine) {
+  // 60 degrees or more off the goal's axis within 20 m: the band ends a metre in front of the
+  // line, and the spot keeps to it; in front of goal, or wide but far, the usual band.
+  const Vec2 wide(-45.0, -15.0);  // 63 degrees off the axis, 16.8 m
+  ASSERT_LE(guard_band(wide).max_x, -51.5 + 1e-9);
+  EXPECT_LE(minimax_guard(wide, 90.0, table, guard_band(wide)).pos.x(), -51.5 + 1e-9);
+  EXPECT_EQ(guard_band(Vec2(-40.0, 0.0)).max_x, MinimaxGuardOptions{}.max_x);
+  EXPECT_EQ(guard_band(Vec2(-43.0, -12.0)).max_x, MinimaxGuardOptions{}.max_x);  // 52 degrees
+  EXPECT_EQ(guard_band(Vec2(-40.0, -28.0)).max_x, MinimaxGuardOptions{}.max_x);  // 30.6 m off
+}
+
 TEST_F(GoalieGuardTest, ShotAimsMarginsCountTheCyclesToEachAimsPath) {
   // A ball 10.5 m out in front of the goal and a goalie on the goal line: the aims at the posts
   // pass 6.7 m from him sideways, too far; standing in the middle of the line he has no chance
