@@ -18,11 +18,6 @@ bool just_kicked_by(const Vec2& player, const Vec2& ball, const Vec2& ball_vel) 
 
 using geom::kDeg2Rad;
 using geom::kRad2Deg;
-
-namespace {
-constexpr double kWideBandAngle = 60.0;     // degrees off the goal's axis (guard_band)
-constexpr double kWideBandDistance = 20.0;  // metres from the goal's centre
-}  // namespace
 using physics::PlayerCommand;
 using physics::PlayerState;
 using physics::ReachMode;
@@ -203,6 +198,11 @@ ShotAims::Margins ShotAims::margins(const Vec2& at, double body, const GoalieRea
   out.mean = paths_.empty() ? 0.0 : sum / static_cast<double>(paths_.size());
   return out;
 }
+
+namespace {
+constexpr double kWideBandAngle = 60.0;     // degrees off the goal's axis
+constexpr double kWideBandDistance = 20.0;  // metres from the goal's centre
+}  // namespace
 
 MinimaxGuardOptions guard_band(const Vec2& ball) {
   MinimaxGuardOptions opt;

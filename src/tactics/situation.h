@@ -64,13 +64,14 @@ struct PressPlan {
 };
 
 // The holder, with the ball at `holder` in `their_cycles`, is assumed to dribble: along `run` at
-// its speed (0.7 to 1.0 m a cycle) when he is moving (his velocity, at least 0.3 m a cycle;
+// its speed (0.7 to 0.9 m a cycle) when he is moving (his velocity, at least 0.3 m a cycle;
 // HELIOS's wingers run down the touch line, not at goal), else at 0.7 m a cycle at our goal along
 // the post bisector, stopping 6 m short of it. For a player at `from`: the first cycle k of that
 // run at which he can stand a step goal-side of the holder before him, and that spot. He goes
 // there to stand in front of the dribble instead of chasing it. A moving holder may instead be
 // met on his run (at the ball, from the side) when that comes more than three cycles sooner: the
-// meeting cycle plus three, and the meeting point.
+// meeting cycle plus three, and the meeting point. Nobody in time within the lookahead: 31 plus
+// his distance to the holder in metres, so that the nearest ranks first.
 int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2* spot,
                     const Vec2& run = Vec2::Zero());
 
