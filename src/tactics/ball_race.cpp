@@ -54,11 +54,19 @@ bool can_reach_from(const RacePlayer& p, const Vec2& from, const Vec2& b, int t,
   return p.run->dist(t - turns) >= d;
 }
 
+namespace {
+constexpr double kHalfLength = 52.5, kHalfWidth = 34.0;  // the pitch's fixed size
+
+// The server's ball out of play: beyond a line by more than its radius.
+bool off_pitch(const Vec2& b, double ball_size) {
+  return std::fabs(b.x()) > kHalfLength + ball_size || std::fabs(b.y()) > kHalfWidth + ball_size;
+}
+}  // namespace
+
 RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_vel, const RaceOptions& opt) {
   const auto& sp = *field.sp;
   RaceResult r;
   const double q = sp.ball_decay;
-  const double half_len = 52.5, half_wid = 34.0;  // the pitch's fixed size
   Vec2 b = ball_pos, v = ball_vel;
   double spread_sum = 0.0;  // sum of q^k: the path's noise grows with it
   const int n = static_cast<int>(field.players.size());
@@ -72,11 +80,11 @@ RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_v
       b += v;
       v *= q;
       spread_sum = spread_sum * q + 1.0;
-      if (std::fabs(b.x()) > half_len + sp.ball_size || std::fabs(b.y()) > half_wid + sp.ball_size) {
+      if (off_pitch(b, sp.ball_size)) {
         r.out_cycle = t;
         r.out_ball = b;
-        if (b.x() > half_len && prev.x() <= half_len + sp.ball_size) {
-          const double a = (half_len - prev.x()) / std::max(1e-9, b.x() - prev.x());
+        if (b.x() > kHalfLength && prev.x() <= kHalfLength + sp.ball_size) {
+          const double a = (kHalfLength - prev.x()) / std::max(1e-9, b.x() - prev.x());
           const double y = prev.y() + a * (b.y() - prev.y());
           if (std::fabs(y) < sp.goal_width * 0.5) {
             r.goal_cycle = t;
@@ -126,12 +134,21 @@ RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_v
   return r;
 }
 
-int cycles_to_leave(const Vec2& pos, const Vec2& vel, double decay, double ball_size, int max_cycles) {
+bool opponent_controls(const RaceField& field, const Vec2& ball) {
+  for (const RacePlayer& p : field.players)
+    if (!p.teammate && can_reach_from(p, p.pos, ball, 0, 0.0)) return true;  // as the race's first step
+  return false;
+}
+
+int cycles_to_leave(const rcss::ServerParams& sp, const Vec2& pos, const Vec2& vel, int max_cycles) {
+  // The path lies on the segment from `pos` to where the ball would stop: with both ends inside
+  // the (convex) pitch it never leaves, and most kicks need no stepping.
+  if (!off_pitch(pos, sp.ball_size) && !off_pitch(pos + vel / (1.0 - sp.ball_decay), sp.ball_size)) return -1;
   Vec2 b = pos, v = vel;
   for (int t = 1; t <= max_cycles && v.squaredNorm() > 1e-4; ++t) {
     b += v;
-    v *= decay;
-    if (std::fabs(b.x()) > 52.5 + ball_size || std::fabs(b.y()) > 34.0 + ball_size) return t;
+    v *= sp.ball_decay;
+    if (off_pitch(b, sp.ball_size)) return t;
   }
   return -1;
 }

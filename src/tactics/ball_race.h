@@ -97,9 +97,13 @@ bool can_reach_from(const RacePlayer& p, const Vec2& from, const Vec2& b, int t,
 RaceResult race(const RaceField& field, const Vec2& ball_pos, const Vec2& ball_vel,
                 const RaceOptions& opt = {});
 
-// Cycles until a ball at `pos` moving with `vel` (decaying by `decay` a cycle) is first beyond a
-// line of the pitch by more than `ball_size`; -1 if it stops inside or stays in for `max_cycles`.
-int cycles_to_leave(const Vec2& pos, const Vec2& vel, double decay, double ball_size, int max_cycles = 60);
+// Whether an opponent has a ball at `ball` in his control now: the one who plays a kick made
+// this cycle in the race's first step (unless RaceOptions::contest_now).
+bool opponent_controls(const RaceField& field, const Vec2& ball);
+
+// Cycles until a ball at `pos` moving with `vel` is first beyond a line of the pitch by more than
+// its radius (stepped as the server does); -1 if it stops inside or stays in for `max_cycles`.
+int cycles_to_leave(const rcss::ServerParams& sp, const Vec2& pos, const Vec2& vel, int max_cycles = 60);
 
 // Success chance of a ball that a teammate controls `margin` cycles before any opponent (a
 // logistic; 0.31 at a tie, 0.69 at one cycle, 0.92 at two).

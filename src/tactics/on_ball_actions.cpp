@@ -116,17 +116,16 @@ OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallK
   if (after_touch) ++ro.delay;
   const Vec2 start = after_touch ? Vec2(state.ball + vel) : state.ball;
   const Vec2 start_vel = after_touch ? Vec2(vel * field.sp->ball_decay) : vel;
-  RaceResult r = race(field, start, start_vel, ro);
   // An opponent with the ball in his control too: both kick this cycle. Raced as if he did not
   // win it at once, and only half of such kicks taken to go our way; the rest lost where it is.
   // Counted as his at once, every kick had chance 0, and a hold at 0.02 beat a clearance: pressed
   // with the ball in our third, holders held 3.3 times a match, losing it there with a goal
   // against following 1.1 times a match (s22a + s22b).
-  const bool contested = !after_touch && ro.delay == 0 && r.opp >= 0 && r.opp_cycle == 0;
-  if (contested) {
-    ro.contest_now = true;
-    r = race(field, start, start_vel, ro);
-  }
+  const bool contested = !after_touch && ro.delay == 0 &&
+                         !(ro.our_area_closed && ball_in_our_penalty_area(*field.sp, start)) &&
+                         opponent_controls(field, start);
+  ro.contest_now = contested;
+  const RaceResult r = race(field, start, start_vel, ro);
   const bool out = r.opp < 0 && r.out_cycle >= 0 && (r.mate < 0 || r.out_cycle < r.mate_cycle);
   if (r.mate >= 0) {
     // Followed for ro.follow cycles after the first arrival: an opponent not found by then is
@@ -141,7 +140,7 @@ OnBallAction kick_with(const RaceField& field, const HolderState& state, OnBallK
     // to a teammate at 0.9 or more went out for their kick-in 16 % of the time (s21h, 10
     // matches: 4.8 a match, passes 4.5, dribbles 4.3; 13-17 % of their kick-ins in our half
     // were followed by a goal).
-    const int leave = cycles_to_leave(start, start_vel, field.sp->ball_decay, field.sp->ball_size);
+    const int leave = cycles_to_leave(*field.sp, start, start_vel);
     if (leave >= 0) a.chance *= margin_probability(leave + ro.delay - r.mate_cycle);
     a.next_holder = r.mate;
     a.cycles = r.mate_cycle;

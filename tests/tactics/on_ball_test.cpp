@@ -58,11 +58,11 @@ TEST(BallRace, BallPathAndFirstArrivalsFollowTheServerStep) {
 TEST(BallRace, ABallLeavesThePitchTheCycleItIsBeyondALine) {
   // Towards the touch line at 1 m a cycle from y = 30: 33.65 after four steps, 34.43 after five
   // (the line and the ball's radius: 34.085). Along the pitch it stops 16.7 m on, inside.
-  EXPECT_EQ(cycles_to_leave(Vec2(0, 30), Vec2(0, 1.0), kSp.ball_decay, kSp.ball_size), 5);
-  EXPECT_EQ(cycles_to_leave(Vec2(0, -30), Vec2(0, -1.0), kSp.ball_decay, kSp.ball_size), 5);
-  EXPECT_EQ(cycles_to_leave(Vec2(0, 0), Vec2(1.0, 0), kSp.ball_decay, kSp.ball_size), -1);
+  EXPECT_EQ(cycles_to_leave(kSp, Vec2(0, 30), Vec2(0, 1.0)), 5);
+  EXPECT_EQ(cycles_to_leave(kSp, Vec2(0, -30), Vec2(0, -1.0)), 5);
+  EXPECT_EQ(cycles_to_leave(kSp, Vec2(0, 0), Vec2(1.0, 0)), -1);
   // Along the pitch from x = 40 at 2 m a cycle: 51.7 after seven steps, 53.0 after eight.
-  EXPECT_EQ(cycles_to_leave(Vec2(40, 0), Vec2(2.0, 0), kSp.ball_decay, kSp.ball_size), 8);
+  EXPECT_EQ(cycles_to_leave(kSp, Vec2(40, 0), Vec2(2.0, 0)), 8);
 }
 
 TEST(BallRace, AReceiverWhoMustRunStartsACycleAfterTheKick) {
@@ -167,7 +167,7 @@ TEST(OnBall, ABallHeReachesJustBeforeItGoesOutIsLessSure) {
   ASSERT_EQ(a.next_holder, m1);
   ASSERT_EQ(b.next_holder, m2);
   ASSERT_EQ(a.cycles, b.cycles);
-  EXPECT_EQ(cycles_to_leave(wide.root.ball, geom::polar(2.0, 60.0), kSp.ball_decay, kSp.ball_size), b.cycles + 1);
+  EXPECT_EQ(cycles_to_leave(kSp, wide.root.ball, geom::polar(2.0, 60.0)), b.cycles + 1);
   EXPECT_GT(a.chance, 0.9);
   EXPECT_NEAR(b.chance, a.chance * margin_probability(1.0), 1e-9);
 }
