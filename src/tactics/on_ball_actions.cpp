@@ -49,21 +49,20 @@ bool in_pitch(const Vec2& p, double margin) {
   return std::fabs(p.x()) < 52.5 - margin && std::fabs(p.y()) < 34.0 - margin;
 }
 
-int later_delay(const HolderState& s) { return s.elapsed > 0 ? 1 : 0; }  // the receiver's trap
-
-}  // namespace
-
+// What a lost ball is worth to us: where they get it, or the restart after it went out.
 double loss_value(const Vec2& at, bool out) {
   if (out && at.x() > 52.0) return FieldValue::theirs(Vec2(36.0, at.y()));  // their goal kick
   // Over our goal line: between the posts a goal against, else their corner kick.
   if (out && at.x() < -52.0) {
     if (std::fabs(at.y()) < kNoisyGoalHalfWidth) return -FieldValue::kGoal;
-    return FieldValue::theirs(Vec2(kCornerAs.x(), std::copysign(kCornerAs.y(), at.y())));
+    return FieldValue::theirs(Vec2(-52.5, std::copysign(34.0, at.y())));
   }
-  const Vec2 p = clamp_to_pitch(at);
-  if (out && std::fabs(at.y()) > 34.0 && p.x() < 0.0) return FieldValue::theirs(Vec2(kKickInShare * p.x(), p.y()));
-  return FieldValue::theirs(p);
+  return FieldValue::theirs(clamp_to_pitch(at));
 }
+
+int later_delay(const HolderState& s) { return s.elapsed > 0 ? 1 : 0; }  // the receiver's trap
+
+}  // namespace
 
 bool heads_into_our_goal(const Vec2& from, const Vec2& vel, double decay) {
   const double speed = vel.norm();

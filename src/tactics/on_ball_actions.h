@@ -70,17 +70,6 @@ std::vector<OnBallAction> generate_actions(const RaceField& field, const HolderS
 // a ball lost where they meet it.
 bool heads_into_our_goal(const Vec2& from, const Vec2& vel, double decay);
 
-// What a ball we lose is worth to us (FieldValue::theirs where they win it), or, `out`, the
-// restart it goes out for: over their goal line their goal kick; over ours a goal between the
-// posts, else their corner, valued as a ball they win at kCornerAs; over a touch line in our
-// half their kick-in, valued as a ball won kKickInShare of the way from the halfway line to
-// where it went out. Their restarts are worth less to them than a ball won in play there: over
-// 30 matches (s23a-c) a goal followed 14 % of their possessions won from our kicks in our
-// third, 6 % of their kick-ins there and none of their 114 corners.
-inline constexpr double kKickInShare = 0.4;
-inline const Vec2 kCornerAs{-10.0, 34.0};
-double loss_value(const Vec2& at, bool out);
-
 // The single evaluations (exposed for tests and the benchmark).
 OnBallAction evaluate_kick(const RaceField& field, const HolderState& state, OnBallKind kind,
                            const Vec2& target, double speed, int receiver);

@@ -172,21 +172,6 @@ TEST(OnBall, ABallHeReachesJustBeforeItGoesOutIsLessSure) {
   EXPECT_NEAR(b.chance, a.chance * margin_probability(1.0), 1e-9);
 }
 
-TEST(OnBall, TheirRestartsInOurHalfCostLessThanABallTheyWinThere) {
-  // Out over the touch line 17 m from our goal line: their kick-in, worth less to them than
-  // the ball won in play just inside the line, and more than it in midfield would be.
-  const Vec2 wide(-35.0, 34.3);
-  EXPECT_GT(loss_value(wide, true), loss_value(Vec2(-35.0, 33.5), false) + 20.0);
-  EXPECT_LT(loss_value(wide, true), loss_value(Vec2(0.0, 33.5), false));
-  // In their half a kick-in is a ball they win there.
-  EXPECT_DOUBLE_EQ(loss_value(Vec2(20.0, 34.3), true), loss_value(Vec2(20.0, 34.0), false));
-  // Over our goal line: between the posts a goal; beside them their corner, worth less to them
-  // than a ball won on the edge of our area.
-  EXPECT_DOUBLE_EQ(loss_value(Vec2(-52.7, 2.0), true), -FieldValue::kGoal);
-  EXPECT_GT(loss_value(Vec2(-52.7, 15.0), true), loss_value(Vec2(-36.0, 15.0), false) + 30.0);
-  EXPECT_DOUBLE_EQ(loss_value(Vec2(-52.7, 15.0), true), loss_value(Vec2(-52.7, 25.0), true));
-}
-
 TEST(OnBall, ADribbleDoesNotEndNextToALine) {
   // Along the touch line 1.5 m inside it: no dribble; 3 m inside, the same one is fine.
   Scene s(Vec2(0, 32.5), 0.0);
