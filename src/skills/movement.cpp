@@ -98,11 +98,6 @@ double sustainable_dash_power(const SkillContext& ctx, double wanted, bool urgen
   if (sp.stamina_capacity >= 0.0 && ctx.cycles_left_in_half > 0) {
     const double budget = (std::max(0.0, s.stamina - floor) + s.capacity) / ctx.cycles_left_in_half;
     if (!urgent && budget < inc) power = std::min(power, std::max(budget, 0.0) * 2.0);
-    // Urgent runs too, once what is left falls well short of a cycle's recovery: run freely
-    // they had emptied the capacity of 3 of our field players by the half's last 250 cycles
-    // (HELIOS's 1.7), who then stood (no recovery without capacity) while a goal a match more
-    // than the half's average went in (s23a).
-    if (urgent && budget < kUrgentBudgetShare * inc) power = std::min(power, std::max(budget, 0.0) * kUrgentBudgetFactor);
   }
   return power;
 }

@@ -46,10 +46,6 @@ std::optional<rcss::Command> turn_neck_to(const SkillContext& ctx, const Vec2& p
 // `urgent`; and spread the remaining capacity over the cycles left in the half.
 // `recovering` (StaminaReserve): a dash that is not urgent is held to half of what one cycle
 // gives back, so the stamina climbs back while the moves that can wait wait.
-// An urgent dash is rationed too, to kUrgentBudgetFactor times the budget, once the budget (the
-// stamina above the floor plus the capacity, over the cycles left) is below kUrgentBudgetShare
-// of a cycle's recovery.
-inline constexpr double kUrgentBudgetShare = 0.5, kUrgentBudgetFactor = 4.0;
 double sustainable_dash_power(const SkillContext& ctx, double wanted, bool urgent = false,
                               bool recovering = false);
 

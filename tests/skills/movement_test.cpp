@@ -241,32 +241,6 @@ TEST(Stamina, PowerKeepsTheRecoveryThreshold) {
   EXPECT_LT(sustainable_dash_power(late, 100), 100.0);
 }
 
-TEST(Stamina, UrgentRunsLateInTheHalfAreRationedSoTheCapacityLastsToItsEnd) {
-  // 600 cycles left and 5000 of capacity; a sprint every 4th cycle. At full power the capacity
-  // is gone after about 400 cycles and he cannot dash at the end; rationed, he still can.
-  auto last_sprint = [](bool rationed) {
-    Sim sim;
-    sim.self.capacity = 5000;
-    double pw = 0.0;
-    for (int left = 600; left > 0; --left) {
-      SkillContext c = sim.ctx();
-      c.cycles_left_in_half = rationed ? left : 0;  // 0: no pacing at all
-      if (left % 4 == 0) {
-        pw = sustainable_dash_power(c, 100, true);
-        sim.step(rcss::cmd::dash(pw));
-      } else {
-        sim.step(rcss::cmd::turn(0));
-      }
-    }
-    return pw;
-  };
-  EXPECT_LT(last_sprint(false), 1.0);
-  EXPECT_GT(last_sprint(true), 40.0);
-  // Early in the half, with the capacity to last, an urgent dash is full.
-  Sim early;
-  EXPECT_DOUBLE_EQ(sustainable_dash_power(early.ctx(), 100, true), 100.0);
-}
-
 TEST(Stamina, TheReserveHoldsBackMovesThatCanWaitUntilTheStaminaIsBack) {
   StaminaReserve reserve;
   reserve.update(6000, 8000);
