@@ -51,9 +51,6 @@ constexpr int kMaxKicks = 3;
 // default type); a spot within this share of the distance to the ball counts as reached.
 constexpr double kPositionPowerPerInc = 1.7;
 constexpr double kPositionTolerancePerBallDistance = 0.1;
-// An urgent mark's small steps (TeamDecision::play_on).
-constexpr double kMarkTolerance = 0.5;
-constexpr double kMarkStepPower = 60.0;
 // The dash power of a step at a ball our refused kick says is just out of reach.
 constexpr double kFailedKickStep = 40.0;
 }  // namespace
@@ -390,15 +387,6 @@ std::optional<rcss::Command> TeamDecision::play_on(const world::WorldModel& wm) 
       last_marked_ = marked;
     }
     if (d.take_ball) return intercept(wm, my_cycles);
-    // A mark near our goal is kept tight: within a metre of it the shooter has the room that
-    // scores (s23a: HELIOS scored 14 % of its shots with one of ours within 1.5 m of the
-    // shooter, 59 % at 1.5-3 m and 78 % at 3-5 m), so the small steps after him go to
-    // kMarkTolerance, not to positioning's metre or more.
-    if (d.task == DefenceTask::kMark && d.urgent && !run_hard(d, wm.self().pos)) {
-      const double power = dash_power(wm, kMarkStepPower, false, reserve_.recovering());
-      if (auto c = go_to(wm, d.pos, kMarkTolerance, power)) return c;
-      return face(wm, ball);
-    }
     return move_to(wm, d.pos, run_hard(d, wm.self().pos));
   }
   // A teammate has (or is getting) the ball: stand where a pass can reach us, ahead of the
