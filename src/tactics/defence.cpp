@@ -89,10 +89,6 @@ DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2
     const double w = std::clamp((10.0 - ball.x()) / 40.0, 0.0, 0.5);
     t.pos = (1.0 - w) * home + w * screen;
     t.pos.x() = std::max(t.pos.x(), s.defence_line_x + 2.0);
-    // With the ball near our goal the screen is a run back like the line's, not positioning: at
-    // positioning power (a fifth of full when saving stamina) our midfielders had strolled back
-    // at 0.35 m a cycle, 25 m upfield, while their forwards took crosses free in our box.
-    t.urgent = geom::dist(ball, kOurGoal) < kUrgentGoalDistance;
   }
   t.pos = keep_out_of_goal_area(t.pos, home);
   return t;

@@ -184,24 +184,6 @@ TEST(DefenceTarget, EachTaskItsPlace) {
   EXPECT_DOUBLE_EQ(line.pos.x(), -38.0);
 }
 
-TEST(DefenceTarget, AMidfielderWithoutAMarkRunsBackHardOnlyWithTheBallNearOurGoal) {
-  // No mark for him: he screens between ball and goal. With the ball at our byline that is a
-  // run back at full effort; with the ball in midfield it is positioning.
-  Situation s;
-  s.they_win_ball = true;
-  s.defence_line_x = -44.0;
-  const Vec2 deep(-47.0, -19.0);
-  const DefenceTarget back = defence_target(s, 7, Role::kMidfielder, Vec2(-41.0, -5.0), deep, -1);
-  EXPECT_EQ(back.task, DefenceTask::kZone);
-  EXPECT_TRUE(back.urgent);
-  EXPECT_TRUE(run_hard(back, Vec2(-15.0, 4.0)));  // 25 m upfield of his place
-  const DefenceTarget mid = defence_target(s, 7, Role::kMidfielder, Vec2(-10.0, -5.0), Vec2(5.0, 0.0), -1);
-  EXPECT_EQ(mid.task, DefenceTask::kZone);
-  EXPECT_FALSE(mid.urgent);
-  // A forward without a mark keeps his place at positioning power wherever the ball is.
-  EXPECT_FALSE(defence_target(s, 10, Role::kForward, Vec2(-20.0, 0.0), deep, -1).urgent);
-}
-
 TEST(DefenceTarget, AFarSideKeeperHoldsTheLineOnHisSide) {
   // Ball at our left byline: our right centre back's line spot would be squeezed across the
   // middle; as the far side's keeper he stays at the far post at least.
