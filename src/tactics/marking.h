@@ -56,8 +56,8 @@ struct MarkingOptions {
   // mark_spot()
   double shoot_dist = 22.0;  // within this distance of our goal centre he can shoot
   double lane_range = 25.0;  // ball within this of him: mark the pass lane (when not shooting)
-  double near_mark = 1.0;    // goal-side distance close to our goal ...
-  double far_mark = 2.0;     // ... and far from it
+  double near_mark = 1.5;    // goal-side distance close to our goal ...
+  double far_mark = 2.5;     // ... and far from it
   double lane_mark = 3.0;    // lane mark this far from him towards the ball (at most 0.4 of it)
   double ball_lean = 1.0;    // in shooting range: weight of the ball's direction in the mark's side
   // run_ahead(): an opponent running at our goal at min_run_speed or more (m a cycle towards it)
