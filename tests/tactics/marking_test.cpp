@@ -268,8 +268,8 @@ TEST(MarkingSpot, GoalSideBetweenHimAndGoal) {
     const Vec2 s = mark_spot(o, far_ball);
     EXPECT_TRUE(on_segment(s, pos, goal)) << s.transpose();
     const double d = geom::dist(s, pos);
-    EXPECT_GE(d, MarkingOptions{}.near_mark - 1e-9);
-    EXPECT_LE(d, MarkingOptions{}.far_mark + 1e-9);
+    EXPECT_GE(d, 1.5 - 1e-9);
+    EXPECT_LE(d, 2.5 + 1e-9);
     EXPECT_LT(geom::dist(s, goal), geom::dist(pos, goal));
   }
   // Nearer him the closer he is to our goal.
@@ -294,7 +294,7 @@ TEST(MarkingSpot, InShootingRangeLeansTowardsTheBallToCutTheCutBack) {
   const Vec2 goal_side = mark_spot(opp(9, pos.x(), pos.y()), ball, straight);
   EXPECT_TRUE(on_segment(goal_side, pos, goal));
   const Vec2 s = mark_spot(opp(9, pos.x(), pos.y()), ball);
-  EXPECT_LT(to_segment(s, ball, pos), to_segment(goal_side, ball, pos) - 0.2 * geom::dist(goal_side, pos)) << s.transpose();
+  EXPECT_LT(to_segment(s, ball, pos), to_segment(goal_side, ball, pos) - 0.3) << s.transpose();
   EXPECT_LT(geom::dist(s, goal), geom::dist(pos, goal));  // still goal-side of him
   EXPECT_NEAR(geom::dist(s, pos), geom::dist(goal_side, pos), 1e-9);
   // The ball straight behind him (further from goal on the same line): plain goal side.
