@@ -15,6 +15,8 @@ namespace {
 constexpr double kNeckStep = 5.0;       // degrees between candidate necks
 constexpr double kKeepWidth = 0.97;     // another width must cost 3 % less to replace the current one
 constexpr double kFocusGain = 0.95;     // a focus point must cut the cost by 5 % to be used
+constexpr double kNearBallFocusDist = 5.0;    // a ball this near ...
+constexpr double kNearBallFocusWeight = 10.0;  // ... weighs this many times more for the focus
 constexpr double kDirSigmaPerM = 0.5 * geom::kDeg2Rad / 1.7320508;  // rounding to 1 degree, uniform
 constexpr double kFusion = 0.7;  // a sighting fused with the prediction: the filter's error after a see
 
@@ -244,15 +246,26 @@ FocusChoice choose_focus(const Vec2& self, double head, double half, const std::
   struct InView {
     Vec2 rel;
     double dist, weight;
+    bool in_cone;  // a focus candidate (the server clamps the focus to the cone)
   };
+  // Every object the see reports: those in the cone and those within visible_distance in any
+  // direction. The server quantises both against the focus point (rcssserver
+  // VisualSenderPlayerV1::sendHighBall, calcNoisyDist): leaving the near ones out, the focus went
+  // 15-20 m away while the ball lay 1-3 m from the player, and his estimate of it was 0.3 m off
+  // along the line of sight one cycle in ten (p90 of the radial error, 2 matches, dbg2).
   std::vector<InView> in_view;
   std::vector<int> index;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const Vec2 rel = targets[i].pos - self;
     const double d = rel.norm();
-    if (d < visible_distance || targets[i].weight <= 0) continue;
-    if (std::fabs(geom::angle_diff_deg(geom::dir_deg(rel), head)) > half) continue;
-    in_view.push_back({rel, d, targets[i].weight});
+    if (targets[i].weight <= 0 || d < 1e-6) continue;
+    const bool in_cone = std::fabs(geom::angle_diff_deg(geom::dir_deg(rel), head)) <= half;
+    if (!in_cone && d >= visible_distance) continue;
+    // The ball within a few metres is kicked, tackled or taken within a cycle or two: its
+    // distance error goes straight into the kick's power (the kickable-margin term of kick_power)
+    // and the tackle's chance, far beyond what its weight in the view plan says.
+    const double w = targets[i].weight * (targets[i].ball && d < kNearBallFocusDist ? kNearBallFocusWeight : 1.0);
+    in_view.push_back({rel, d, w, in_cone});
     index.push_back(static_cast<int>(i));
   }
   auto cost = [&](const Vec2& focus, bool observer) {
@@ -267,6 +280,7 @@ FocusChoice choose_focus(const Vec2& self, double head, double half, const std::
   const double base = cost(Vec2::Zero(), true);
   double best_cost = base * kFocusGain;
   for (std::size_t k = 0; k < in_view.size(); ++k) {
+    if (!in_view[k].in_cone) continue;
     const double dist = std::min(in_view[k].dist, max_focus_dist);
     const double dir = geom::angle_diff_deg(geom::dir_deg(in_view[k].rel), head);
     const Vec2 focus = geom::polar(dist, head + dir);

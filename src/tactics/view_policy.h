@@ -79,7 +79,8 @@ double plan_cost(const ViewSetup& setup, const std::vector<ViewTarget>& targets,
 // Where the focus point goes for the next see: on the object in the cone (seen from `self` with
 // the head at `head` and cone half angle `half`) whose weighted distance error it reduces most,
 // or at the observer (fd = d, the default) when no point does better. The focus makes errors of
-// objects far from it larger: every object in the cone counts.
+// objects far from it larger: every object the see reports counts, those in the cone and those
+// within visible_distance behind or beside (quantised against the focus as well).
 struct FocusChoice {
   double dist = 0.0;  // from the observer, at most 40
   double dir = 0.0;   // relative to the head (the neck after this cycle's turn)

@@ -159,12 +159,35 @@ TEST(ViewPolicy, FocusGoesWhereItCutsTheWeightedErrorMost) {
   // one would make the near one's error larger, so the focus goes on the near one.
   std::vector<ViewTarget> u{player(Vec2(4, 3), 0.5, 10.0), player(Vec2(25, -20), 0.5, 1.0)};
   EXPECT_EQ(choose_focus(me, 0.0, 60.0, u).target, 0);
-  // Objects outside the cone or sensed anyway do not count; nothing left: the observer.
-  EXPECT_EQ(choose_focus(me, 0.0, 60.0, {player(Vec2(-20, 0), 1, 1), player(Vec2(1, 1), 1, 1)}).target, -1);
+  // Objects outside the cone and beyond the visible distance do not count; nothing left: the
+  // observer.
+  EXPECT_EQ(choose_focus(me, 0.0, 60.0, {player(Vec2(-20, 0), 1, 1)}).target, -1);
   // Beyond max_focus_dist the focus stops at it on the object's line.
   const FocusChoice g = choose_focus(me, 0.0, 60.0, {player(Vec2(55, 0), 1, 1)});
   EXPECT_EQ(g.target, 0);
   EXPECT_DOUBLE_EQ(g.dist, 40.0);
+}
+
+TEST(ViewPolicy, FocusKeepsTheNearBallSharp) {
+  // The ball 1.5 m away (within the visible distance) and two players 18-20 m off in the cone: a
+  // focus on a player would cut their errors, but the server quantises the near ball against the
+  // focus too, and its error would grow from about 0.05 m to 0.29 m, a tenth of a kick's power.
+  // The ball is in the cone: the focus goes on it or stays at the observer, never on the far
+  // players.
+  const Vec2 me(0, 0);
+  std::vector<ViewTarget> t{ball_at(Vec2(1.5, 0.2), 0.1), player(Vec2(18, 2), 0.5, 3.0), player(Vec2(20, -3), 0.5, 3.0)};
+  t[0].weight = 16.0;
+  const FocusChoice f = choose_focus(me, 0.0, 30.0, t);
+  EXPECT_TRUE(f.target == -1 || f.target == 0) << f.target;
+  EXPECT_LT(f.dist, 3.0);
+  // The same ball behind him (sensed, not in the cone) still counts, though it cannot hold the
+  // focus: the far players do not get it either.
+  t[0].pos = Vec2(-1.5, 0.2);
+  const FocusChoice g = choose_focus(me, 0.0, 30.0, t);
+  EXPECT_EQ(g.target, -1);
+  // Without the ball the focus goes on a far player (the check that they would have won it).
+  t.erase(t.begin());
+  EXPECT_GE(choose_focus(me, 0.0, 30.0, t).target, 0);
 }
 
 }  // namespace
