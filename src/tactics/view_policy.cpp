@@ -17,6 +17,7 @@ constexpr double kKeepWidth = 0.97;     // another width must cost 3 % less to r
 constexpr double kFocusGain = 0.95;     // a focus point must cut the cost by 5 % to be used
 constexpr double kNearBallFocusDist = 5.0;    // a ball this near ...
 constexpr double kNearBallFocusWeight = 10.0;  // ... weighs this many times more for the focus
+constexpr double kNearBallFocusFar = 15.0;     // falling to its plain weight here
 constexpr double kDirSigmaPerM = 0.5 * geom::kDeg2Rad / 1.7320508;  // rounding to 1 degree, uniform
 constexpr double kFusion = 0.7;  // a sighting fused with the prediction: the filter's error after a see
 
@@ -264,7 +265,8 @@ FocusChoice choose_focus(const Vec2& self, double head, double half, const std::
     // The ball within a few metres is kicked, tackled or taken within a cycle or two: its
     // distance error goes straight into the kick's power (the kickable-margin term of kick_power)
     // and the tackle's chance, far beyond what its weight in the view plan says.
-    const double w = targets[i].weight * (targets[i].ball && d < kNearBallFocusDist ? kNearBallFocusWeight : 1.0);
+    const double near = std::clamp((kNearBallFocusFar - d) / (kNearBallFocusFar - kNearBallFocusDist), 0.0, 1.0);
+    const double w = targets[i].weight * (targets[i].ball ? 1.0 + (kNearBallFocusWeight - 1.0) * near : 1.0);
     in_view.push_back({rel, d, w, in_cone});
     index.push_back(static_cast<int>(i));
   }
