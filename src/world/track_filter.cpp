@@ -124,6 +124,10 @@ Matrix2d axis_cov(const Vec2& dir, double s_along, double s_across) {
   return s_along * s_along * u * u.transpose() + s_across * s_across * v * v.transpose();
 }
 
+// After a collision with us the ball's velocity is -0.1 of its decayed speed: its 1-sigma error
+// this share of that, plus a floor for a touch by someone else in the same step.
+constexpr double kCollisionVelShare = 0.3;
+constexpr double kCollisionVelFloor = 0.03;
 // A heard position further than this (squared Mahalanobis) from the prediction replaces it.
 constexpr double kHeardGate = 16.0;
 constexpr double kHeardVelSigma = 0.08;  // m/cycle: a speaker's velocity estimate and the codec
@@ -136,14 +140,20 @@ class DenoiserFilter final : public TrackFilter {
   void predict(const Motion& m) override {
     decay_ = m.decay;
     ++k_;
+    collided_ = ball_ && m.collided && !m.frozen;
     if (m.frozen) return;
     Mat4 F = Mat4::Identity();
     Mat4 Q = Mat4::Zero();
     const Vec2 d = x_.tail<2>();
     Vec2 push(0, 0);  // players: the mean dash along a body seen lately
+    double collided_speed = 0.0;  // the ball's speed (after any push) as it hit us
     if (ball_) {
       x_.tail<2>() = pushed_velocity(x_.tail<2>(), m);
       if (m.collided) {  // it stopped against us: about half the step, then -0.1 of the speed
+        collided_speed = x_.tail<2>().norm();
+        // Where it stopped depends on where we were, not on its path: the region must let the
+        // sighting in, or the reset below takes the step before the collision for its velocity.
+        kick_possible_ = true;
         x_.head<2>() += 0.5 * x_.tail<2>();
         x_.tail<2>() *= -0.1;
         P_.block<2, 2>(0, 0) += Matrix2d::Identity() * 0.09;
@@ -177,6 +187,18 @@ class DenoiserFilter final : public TrackFilter {
     x_.head<2>() += push;
     x_.tail<2>() += push;
     P_ = F * P_ * F.transpose() + Q;
+    if (ball_ && m.collided) {
+      // After the collision the server has the ball touching us with -0.1 of its decayed
+      // velocity (MPObject::_inc, then Stadium::collisions): a velocity known to a fraction of
+      // a tenth of the old speed, and no longer tied to where the ball was. With the pre-collision
+      // correlation kept, the next position (seen outside the cone, without dist_chg) had moved
+      // it by the step's whole difference: on-ball decisions right after a collision with us had
+      // the ball's velocity 0.08 m a cycle off (median), 0.96 (p90), 97 a match (dbg4).
+      const double sv = 0.1 * m.decay * collided_speed * kCollisionVelShare + kCollisionVelFloor;
+      P_.block<2, 2>(2, 2) = Matrix2d::Identity() * sv * sv;
+      P_.block<2, 2>(0, 2).setZero();
+      P_.block<2, 2>(2, 0).setZero();
+    }
     guard();
   }
 
@@ -221,8 +243,20 @@ class DenoiserFilter final : public TrackFilter {
       const Vec2 before = p_anchor_;
       const Matrix2d P0 = P_anchor_.block<2, 2>(0, 0);
       const int k = k_;
+      const Vec2 v_collided = x_.tail<2>();
+      const Matrix2d P_collided = P_.block<2, 2>(2, 2);
+      const bool collided = collided_;
       reset(s, m);
-      if (ball_ && !s.vel) velocity_from_step(before, P0, k, m);
+      if (ball_ && !s.vel) {
+        if (collided) {  // it hit us: the reversed velocity, not the step that brought it here
+          x_.tail<2>() = v_collided;
+          P_.block<2, 2>(2, 2) = P_collided;
+          guard();
+        } else {
+          velocity_from_step(before, P0, k, m);
+        }
+      }
+      collided_ = false;
       return;
     }
     // Moments of the joint: the displacement follows the position through their correlation.
@@ -236,6 +270,7 @@ class DenoiserFilter final : public TrackFilter {
     P_.block<2, 2>(2, 2) = Pdd;
     guard();
     anchor(sector.intersect(domain).empty() ? sector : domain);
+    collided_ = false;
   }
 
   // A heard position is a region too (a disc of the speaker's error and the codec's step): a
@@ -394,6 +429,7 @@ class DenoiserFilter final : public TrackFilter {
   double drift_gain_ = 1.0;
   int k_ = 0;             // cycles since the last sighting
   bool kick_possible_ = false;
+  bool collided_ = false;  // the last step was a collision with us (ball)
 };
 
 }  // namespace
