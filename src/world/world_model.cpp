@@ -229,6 +229,10 @@ void WorldModel::on_sense_body(const rcss::SenseBodyMsg& sb) {
     if (kick_failed_) sent_kick_accel_.reset();
   }
 
+  // A teammate's report of the ball heard this cycle describes it before the step that just ran:
+  // if we touched it in that step (our kick, tackle or a collision), he could not know.
+  touched_last_step_ = sb.collision.ball || ((sent_kick_ || sent_tackle_) && !kick_failed_);
+
   // --- predict every track one cycle
   if (ball_filter_) {
     ball_filter_->predict(ball_motion(sb.collision.ball));
@@ -535,6 +539,10 @@ Sighting heard_sighting(const Vec2& pos, double sigma) {
 void WorldModel::hear_ball(const Vec2& pos, double sigma, const std::optional<Vec2>& vel) {
   if (!finite(pos) || !(sigma > 0)) return;
   if (!ball_filter_) ball_filter_ = make_filter(config_.estimator, heard_sighting(pos, sigma), ball_motion());
+  // Our own touch in the last step is newer than his report: fused, a pass's velocity said by the
+  // teammate who saw it coming had undone the collision that stopped it at our feet, and our
+  // hold kicks, cancelling a speed it no longer had, sent it off at 1-2.6 m a cycle (s24e).
+  if (touched_last_step_ && ball_.age <= 1) return;
   // Seen this cycle or the last: a contradicting report is older news than our own eyes.
   ball_filter_->hear(pos, sigma, vel, ball_.age > 1);
   if (ball_.age >= 1000) ball_.age = 999;

@@ -133,6 +133,7 @@ class WorldModel {
   std::optional<double> sent_turn_, sent_neck_;
   bool sent_kick_ = false;
   bool sent_tackle_ = false;
+  bool touched_last_step_ = false;  // we kicked, tackled or collided with the ball in the last step
   std::optional<Vec2> sent_kick_accel_;  // our kick's push, for the next ball prediction
   bool kick_failed_ = false;
   Vec2 last_disp_rel_{0, 0};  // this cycle's dead-reckoned displacement, head frame

@@ -145,6 +145,32 @@ TEST(WorldModel, AKickTheServerRefusedNeitherMovesTheBallNorLeavesItKickable) {
   }
 }
 
+TEST(WorldModel, AReportOfTheBallBeforeOurOwnTouchDoesNotUndoIt) {
+  // We kick the ball from our feet; in the same cycle a teammate's say arrives with the ball as
+  // he saw it before our kick (where our estimate now puts it, but at rest). He could not know
+  // of the kick: the estimate keeps the kick's velocity. (Fused, a teammate's report of a pass
+  // coming at us had undone the collision that stopped it at our feet.)
+  const geom::Vec2 me(0.0, 0.0), ball(0.6, 0.0);
+  for (auto e : {Estimator::kBaseline, Estimator::kDenoiser}) {
+    WorldModel wm = seen_for_four_cycles(e, me, ball);
+    ASSERT_TRUE(wm.ball_kickable());
+    wm.on_commands_sent({rcss::cmd::kick(100, 0)});
+    wm.on_message(parse(test::sb_kicks(5, 1)));
+    const geom::Vec2 kicked_vel = wm.ball().vel, kicked_pos = wm.ball().pos;
+    ASSERT_GT(kicked_vel.norm(), 1.0);
+    wm.hear_ball(kicked_pos, 0.3, geom::Vec2(0.0, 0.0));
+    EXPECT_NEAR(wm.ball().vel.x(), kicked_vel.x(), 0.05) << static_cast<int>(e);
+    // A cycle later (no touch of ours in that step) the same report is taken in.
+    wm.on_commands_sent({});
+    wm.on_message(parse(test::sb_kicks(6, 1)));
+    const double before = wm.ball().vel.x();
+    wm.hear_ball(wm.ball().pos, 0.3, geom::Vec2(0.0, 0.0));
+    if (e == Estimator::kDenoiser) {
+      EXPECT_LT(wm.ball().vel.x(), before - 0.1);
+    }
+  }
+}
+
 TEST(WorldModel, CopiesAreIndependent) {
   WorldModel a("Parallax");
   a.on_message(parse("(init l 7 play_on)"));
