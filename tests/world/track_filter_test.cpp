@@ -92,44 +92,39 @@ TEST(DenoiserBall, AKickSeenWithoutVelocityTakesTheStepsVelocity) {
   EXPECT_GT(g->vel_sigma(), 0.2);
 }
 
-// A pass that runs into us: seen 1.8 m ahead coming at 1.6 m a cycle, it hits us in the next
-// step and the server leaves it touching us with -0.1 of its decayed velocity (0.15 m a cycle
-// away from us). Seen then outside the cone (position only, at the touching distance), the
-// estimate keeps the collision's velocity: with the old correlation the position's difference
-// from the prediction had turned it back towards us at about 0.3-0.5 m a cycle.
-TEST(DenoiserBall, ACollisionWithUsKeepsItsReversedVelocity) {
-  Sighting first = ball_at(1.8, 0.0);
-  first.vel = geom::Vec2(-1.6, 0.0);
-  first.vel_sigma_along = 0.03;
-  first.vel_sigma_across = 0.01;
-  auto f = make_filter(Estimator::kDenoiser, first, ball_motion(true));
-  ASSERT_NEAR(f->vel().x(), -1.6, 0.05);
-  Motion hit = ball_motion(true);
-  hit.collided = true;
-  f->predict(hit);
-  f->observe(ball_at(0.4, 0.0), ball_motion(true));
-  const double expected = -0.1 * 0.94 * -1.6;  // +0.15
-  EXPECT_NEAR(f->vel().x(), expected, 0.06);
-  EXPECT_NEAR(f->vel().y(), 0.0, 0.06);
-  EXPECT_NEAR(f->pos().x(), 0.4, 0.1);
-}
-
-// The same pass hitting us harder: seen 2.0 m away at 1.9 m a cycle, it ends 0.4 m from us, about
-// 1.3 m from where "half the step" puts it, outside the predicted region. Taken for a kick, the
-// reset had given it the step it made before the collision (about 1.8 m a cycle towards us), and
-// our hold kick, cancelling that, sent it off at 1.5 m a cycle (s24e, match 1, cycle 660).
-TEST(DenoiserBall, ACollisionFarFromThePredictionIsNotTakenForAKick) {
-  Sighting first = ball_at(2.0, 0.0);
-  first.vel = geom::Vec2(-1.9, 0.0);
+// A pass that runs into us, seen `dist` m ahead coming at `speed` a cycle: it hits us in the
+// next step, and the next see shows it (without dist_chg) at `after`, touching us.
+std::unique_ptr<TrackFilter> collided_pass(double dist, double speed, const geom::Vec2& after) {
+  Sighting first = ball_at(dist, 0.0);
+  first.vel = geom::Vec2(-speed, 0.0);
   first.vel_sigma_along = 0.03;
   first.vel_sigma_across = 0.01;
   auto f = make_filter(Estimator::kDenoiser, first, ball_motion(false));
   Motion hit = ball_motion(false);
   hit.collided = true;
   f->predict(hit);
-  f->observe(ball_at(0.4, 0.0), ball_motion(true));
-  EXPECT_NEAR(f->vel().x(), -0.1 * 0.94 * -1.9, 0.08);
+  f->observe(ball_at(after.norm(), geom::dir_deg(after)), ball_motion(true));
+  return f;
+}
+
+// Seen 1.8 m ahead at 1.6 m a cycle, it is left touching us with -0.1 of its decayed velocity
+// (0.15 m a cycle away from us). The estimate keeps that velocity: with the old correlation the
+// position's difference from the prediction had turned it back towards us at 0.3-0.5 m a cycle.
+TEST(DenoiserBall, ACollisionWithUsKeepsItsReversedVelocity) {
+  const auto f = collided_pass(1.8, 1.6, geom::Vec2(0.4, 0.0));
+  EXPECT_NEAR(f->vel().x(), -0.1 * 0.94 * -1.6, 0.06);
+  EXPECT_NEAR(f->vel().y(), 0.0, 0.06);
   EXPECT_NEAR(f->pos().x(), 0.4, 0.1);
+}
+
+// A harder pass (seen 3.0 m ahead at 2.8 m a cycle) pushed off to our side (we were stepping
+// across its path): it lies outside the region its path predicts. Taken for a kick, the reset
+// had given it the step it made before the collision (3.0 m a cycle towards us); it keeps the
+// reversed velocity.
+TEST(DenoiserBall, ACollisionOffThePredictedPathIsNotTakenForAKick) {
+  const auto f = collided_pass(3.0, 2.8, geom::Vec2(-0.2, -0.33));
+  EXPECT_NEAR(f->vel().x(), -0.1 * 0.94 * -2.8, 0.1);
+  EXPECT_NEAR(f->vel().y(), 0.0, 0.1);
 }
 
 }  // namespace
