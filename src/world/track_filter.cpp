@@ -151,8 +151,9 @@ class DenoiserFilter final : public TrackFilter {
       x_.tail<2>() = pushed_velocity(x_.tail<2>(), m);
       if (m.collided) {  // it stopped against us: about half the step, then -0.1 of the speed
         collided_speed = x_.tail<2>().norm();
-        // Where it stopped depends on where we were, not on its path: the region must let the
-        // sighting in, or the reset below takes the step before the collision for its velocity.
+        // Where it stopped depends on where we were, not on its path: the region widens as for
+        // a kick. Where the prediction still has no weight at the sighting, observe() resets the
+        // position but keeps this collision's velocity (collided_), not the step before it.
         kick_possible_ = true;
         x_.head<2>() += 0.5 * x_.tail<2>();
         x_.tail<2>() *= -0.1;
@@ -187,7 +188,7 @@ class DenoiserFilter final : public TrackFilter {
     x_.head<2>() += push;
     x_.tail<2>() += push;
     P_ = F * P_ * F.transpose() + Q;
-    if (ball_ && m.collided) {
+    if (collided_) {
       // After the collision the server has the ball touching us with -0.1 of its decayed
       // velocity (MPObject::_inc, then Stadium::collisions): a velocity known to a fraction of
       // a tenth of the old speed, and no longer tied to where the ball was. With the pre-collision

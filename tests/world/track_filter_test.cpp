@@ -118,9 +118,9 @@ TEST(DenoiserBall, ACollisionWithUsKeepsItsReversedVelocity) {
 }
 
 // A harder pass (seen 3.0 m ahead at 2.8 m a cycle) pushed off to our side (we were stepping
-// across its path): it lies outside the region its path predicts. Taken for a kick, the reset
-// had given it the step it made before the collision (3.0 m a cycle towards us); it keeps the
-// reversed velocity.
+// across its path): the prediction has no weight where it is seen, and the filter resets.
+// Taken for a kick, the reset had given it the step it made before the collision (3.0 m a cycle
+// towards us); it keeps the reversed velocity.
 TEST(DenoiserBall, ACollisionOffThePredictedPathIsNotTakenForAKick) {
   const auto f = collided_pass(3.0, 2.8, geom::Vec2(-0.2, -0.33));
   EXPECT_NEAR(f->vel().x(), -0.1 * 0.94 * -2.8, 0.1);
