@@ -78,7 +78,9 @@ DefenceTarget defence_target(const Situation& s, int unum, Role role, const Vec2
     // A far-side keeper holds his side of our goal, the far post at least.
     if (is_far_keeper(s, unum))
       t.pos.y() = s.far_side * std::max(s.far_side * t.pos.y(), kFarLineY);
-    t.pos = keep_out_of_goal_area(t.pos, home);
+    // Out of the goal area, unless the line itself is in it (the ball out wide by our goal
+    // line, defence_line): then on the goal area's front, across the pull-back's path.
+    if (s.defence_line_x > kGoalAreaX) t.pos = keep_out_of_goal_area(t.pos, home);
     t.urgent = geom::dist(ball, kOurGoal) < kUrgentGoalDistance;
     return t;
   }

@@ -2,7 +2,7 @@
 // between the holder and our goal (close enough to force a kick), and once goal-side of him, or
 // when he can take the ball, goes at it; the cover waits behind him; markers go to their marks
 // (goal-side or on the pass lane); the back four keep the defensive line; nobody but the goalie
-// defends inside the goal area.
+// defends inside the goal area, except the line when the ball is out wide by our goal line.
 #pragma once
 
 #include <optional>

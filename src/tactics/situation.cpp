@@ -38,6 +38,10 @@ constexpr double kGoalLine = 52.5, kTouchLine = 34.0;
 constexpr double kCentreBackLane = 10.0;
 // far_side_of: the ball beyond these (our third, out wide).
 constexpr double kFarSideX = -30.0, kFarSideY = 8.0;
+// The defensive line stays in front of our goal area (x = -47), except with the ball beyond
+// these, out wide by our goal line: then it may stand on the goal area's front.
+constexpr double kDeepestLine = -45.5, kByLineDeepestLine = -49.0;
+constexpr double kByLineBallX = -44.0, kByLineBallY = 7.0;
 }  // namespace
 
 double defence_line(const Vec2& ball, double deepest_runner_x, double formation_line_x) {
@@ -46,7 +50,12 @@ double defence_line(const Vec2& ball, double deepest_runner_x, double formation_
   const double gap = std::clamp(3.0 + (ball.x() + 36.0) * 0.1, 3.0, 8.0);
   double line = std::min(formation_line_x, ball.x() - gap);
   line = std::min(line, deepest_runner_x - 1.0);
-  return std::clamp(line, -45.5, 0.0);
+  // Out of the goal area, except with the ball out wide by our goal line: its pull-back then
+  // goes across the goal area's front, where we had nobody (0.04 field players at those moments)
+  // and 10 of the 11 received there were scored (s24i, s24j, s25a: 30 matches).
+  const bool by_our_goal_line = ball.x() < kByLineBallX && std::fabs(ball.y()) > kByLineBallY;
+  const double deepest = by_our_goal_line ? kByLineDeepestLine : kDeepestLine;
+  return std::clamp(line, deepest, 0.0);
 }
 
 int press_lookahead(const Vec2& from, const Vec2& holder, int their_cycles, Vec2* spot, const Vec2& run) {
@@ -220,6 +229,9 @@ Situation build_situation(const world::WorldModel& wm, const FormationSet& forma
     Vec2 run = Vec2::Zero();  // the holder's own motion, when we have seen it lately
     if (s.holder_index >= 0) {
       const auto& h = wm.opponents()[static_cast<std::size_t>(s.holder_index)];
+      // His velocity as the server prints it, after the step's decay (0.35 for a winger making
+      // 0.9 m a cycle), not his pace: planned at his pace (the velocity over the decay), goals
+      // against did not fall (s25h: 5.9 a match, 10 matches).
       if (h.age <= 3) run = h.vel;
     }
     // The centre backs: defenders whose place with the ball on the centre spot is central.

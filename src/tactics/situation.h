@@ -50,7 +50,9 @@ struct Situation {
 Situation build_situation(const world::WorldModel& wm, const FormationSet& formations, const Situation* previous = nullptr);
 
 // The x our back four hold: goal-side of the ball and of the deepest attacker they must keep in
-// front, never deeper than the goal area's front and never ahead of their formation line.
+// front, never ahead of their formation line, and in front of the goal area (x >= -45.5) except
+// with the ball out wide by our goal line (x < -44, |y| > 7): then down to x = -49, on the goal
+// area's front, across the pull-back.
 double defence_line(const Vec2& ball, double deepest_attacker_x, double formation_line_x);
 
 // The offside line for our attackers (rcssserver OffsideRef): the furthest of the ball, their

@@ -134,7 +134,25 @@ TEST(DefenceLine, DropsWithTheBallAndForRunnersButNotIntoTheGoalArea) {
   EXPECT_DOUBLE_EQ(far_ball, -20.0);  // the formation line when the ball is far
   EXPECT_LT(near_ball, -30.0);        // goal-side of the ball
   EXPECT_LT(defence_line(Vec2(20.0, 0.0), -28.0, -20.0), -28.0);  // behind a runner
-  EXPECT_GE(defence_line(Vec2(-50.0, 0.0), -51.0, -20.0), -45.5);  // never in the goal area
+  EXPECT_GE(defence_line(Vec2(-50.0, 0.0), -51.0, -20.0), -45.5);  // not in the goal area
+  EXPECT_GE(defence_line(Vec2(-43.0, 20.0), 52.5, -40.0), -45.5);  // wide, not yet by the line
+}
+
+TEST(DefenceLine, WithTheBallOutWideByOurGoalLineTheLineStandsOnTheGoalAreasFront) {
+  // Their winger at our byline: the line drops to the goal area's front, where his pull-back
+  // goes (a ball in front of goal keeps it out).
+  const Vec2 ball(-49.0, 20.0);
+  const double line = defence_line(ball, 52.5, -40.0);
+  EXPECT_DOUBLE_EQ(line, -49.0);
+  Situation s;
+  s.defence_line_x = line;
+  const DefenceTarget t = defence_target(s, 2, Role::kDefender, Vec2(-48.0, 4.0), ball, -1);
+  EXPECT_EQ(t.task, DefenceTask::kLine);
+  EXPECT_TRUE(in_our_goal_area(t.pos, 0.0));
+  EXPECT_DOUBLE_EQ(t.pos.x(), -49.0);
+  // With the line in front of the goal area, a home inside it is kept out of it.
+  s.defence_line_x = -45.5;
+  EXPECT_FALSE(in_our_goal_area(defence_target(s, 2, Role::kDefender, Vec2(-48.0, 4.0), ball, -1).pos, 0.0));
 }
 
 TEST(FarSide, TheBallOutWideInOurThirdGivesTheOtherSide) {
