@@ -202,13 +202,18 @@ ShotAims::Margins ShotAims::margins(const Vec2& at, double body, const GoalieRea
 namespace {
 constexpr double kWideBandAngle = 60.0;     // degrees off the goal's axis
 constexpr double kWideBandDistance = 20.0;  // metres from the goal's centre
+// The wide band's depths: in front of the line, where a pull-back crosses the goal area.
+constexpr double kWideBandMinX = kGoalLineX + 2.0, kWideBandMaxX = kGoalLineX + 2.7;
 }  // namespace
 
 MinimaxGuardOptions guard_band(const Vec2& ball) {
   MinimaxGuardOptions opt;
   const Vec2 rel = ball - Vec2(kGoalLineX, 0.0);
   const double off_axis = kRad2Deg * std::atan2(std::fabs(rel.y()), std::max(rel.x(), 0.0));
-  if (rel.norm() < kWideBandDistance && off_axis >= kWideBandAngle) opt.max_x = kGoalLineX + 1.0;
+  if (rel.norm() < kWideBandDistance && off_axis >= kWideBandAngle) {
+    opt.min_x = kWideBandMinX;
+    opt.max_x = kWideBandMaxX;
+  }
   return opt;
 }
 

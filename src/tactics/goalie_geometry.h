@@ -127,8 +127,12 @@ class ShotAims {
 };
 
 // The band for a ball at `ball`: from a wide angle near our goal line (60 degrees or more off
-// the goal's axis, within 20 m of its centre) he keeps within a metre of the line. Off it there,
-// 25 of 40 shots on target scored, on it 13 of 60 (s21h, s22a, s22b: 30 matches).
+// the goal's axis, within 20 m of its centre) he stands 2-2.7 m in front of the line (HELIOS
+// base's goalie 2.7 m), across the goal area where the winger's pull-back goes: on the line
+// (within a metre of it, session 22), 12 of 75 goals after a pass had come from pull-backs that
+// went by 2-5 m in front of him (s24j, s25a); there 4.0 goals a match against 5.3 (s25e). The
+// band ends 1.5 m goal-side of the ball: with the ball deeper than x = -49 it is empty and
+// minimax_guard keeps the bisector rule's spot (goalie_guard_point), by the line.
 MinimaxGuardOptions guard_band(const Vec2& ball);
 
 // The goalie's spot when the ball is near enough to shoot, for a goalie standing with his body

@@ -341,12 +341,22 @@ TEST_F(GoalieGuardTest, MinimaxSpotForAWideBallFavoursTheNearPostAndFacesTheFarO
   }
 }
 
-TEST_F(GoalieGuardTest, FromAWideAngleNearTheByLineHeKeepsToHisLine) {
-  // 60 degrees or more off the goal's axis within 20 m: the band ends a metre in front of the
-  // line, and the spot keeps to it; in front of goal, or wide but far, the usual band.
+TEST_F(GoalieGuardTest, FromAWideAngleNearTheByLineHeStandsAcrossThePullBack) {
+  // 60 degrees or more off the goal's axis within 20 m: the band is 2-2.7 m in front of the
+  // line, across the goal area, and the spot keeps to it on the ball's side; in front of goal,
+  // or wide but far, the usual band.
   const Vec2 wide(-45.0, -15.0);  // 63 degrees off the axis, 16.8 m
-  ASSERT_LE(guard_band(wide).max_x, -51.5 + 1e-9);
-  EXPECT_LE(minimax_guard(wide, 90.0, table, guard_band(wide)).pos.x(), -51.5 + 1e-9);
+  ASSERT_GE(guard_band(wide).min_x, -50.5 - 1e-9);
+  ASSERT_LE(guard_band(wide).max_x, -49.8 + 1e-9);
+  const GuardSpot spot = minimax_guard(wide, 90.0, table, guard_band(wide));
+  EXPECT_GE(spot.pos.x(), -50.5 - 1e-9);
+  EXPECT_LE(spot.pos.x(), -49.8 + 1e-9);
+  EXPECT_LT(spot.pos.y(), 0.0);  // the near post's side
+  // Nearer the byline too (the band ends 1.5 m goal-side of the ball).
+  const Vec2 byline(-48.5, -14.0);
+  const GuardSpot near_line = minimax_guard(byline, 90.0, table, guard_band(byline));
+  EXPECT_GE(near_line.pos.x(), -50.5 - 1e-9);
+  EXPECT_LE(near_line.pos.x(), -50.0 + 1e-9);
   EXPECT_EQ(guard_band(Vec2(-40.0, 0.0)).max_x, MinimaxGuardOptions{}.max_x);
   EXPECT_EQ(guard_band(Vec2(-43.0, -12.0)).max_x, MinimaxGuardOptions{}.max_x);  // 52 degrees
   EXPECT_EQ(guard_band(Vec2(-40.0, -28.0)).max_x, MinimaxGuardOptions{}.max_x);  // 30.6 m off
