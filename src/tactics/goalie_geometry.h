@@ -130,9 +130,10 @@ class ShotAims {
 // the goal's axis, within 20 m of its centre) he stands 2-2.7 m in front of the line (HELIOS
 // base's goalie 2.7 m), across the goal area where the winger's pull-back goes: on the line
 // (within a metre of it, session 22), 12 of 75 goals after a pass had come from pull-backs that
-// went by 2-5 m in front of him (s24j, s25a); there 4.0 goals a match against 5.3 (s25e). The
-// band ends 1.5 m goal-side of the ball: with the ball deeper than x = -49 it is empty and
-// minimax_guard keeps the bisector rule's spot (goalie_guard_point), by the line.
+// went by 2-5 m in front of him (s24j, s25a). With the line's change of 7def6d1, 5.30 +- 0.69
+// goals against in 30 matches (s25j-l), as before: no effect seen. The band ends 1.5 m
+// goal-side of the ball: with the ball deeper than x = -49 it is empty and minimax_guard keeps
+// the bisector rule's spot (goalie_guard_point) on his line, where most pull-backs start.
 MinimaxGuardOptions guard_band(const Vec2& ball);
 
 // The goalie's spot when the ball is near enough to shoot, for a goalie standing with his body
